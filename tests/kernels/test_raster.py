@@ -329,13 +329,13 @@ def test_kernel_matches_twin_exactly(params):
 
 
 @settings(max_examples=25, deadline=None)
-@given(_soup_strategy(), st.integers(1, 7))
-def test_parallel_bands_match_sequential(params, band_rows):
+@given(_soup_strategy(), st.integers(2, 7))
+def test_parallel_bands_match_sequential(params, bands):
     seed, n, grid, func, dtest, dmask, _ = params
     win, var, c0, d0 = _random_inputs(seed, n, grid)
     c1, d1, c2, d2 = c0.copy(), d0.copy(), c0.copy(), d0.copy()
     R.raster_triangles(win, var, c1, d1, dtest, func, dmask, ALL)
-    R.raster_triangles_parallel(win, var, c2, d2, dtest, func, dmask, ALL, band_rows)
+    R.raster_triangles_parallel(win, var, c2, d2, dtest, func, dmask, ALL, bands)
     np.testing.assert_array_equal(c1, c2)
     np.testing.assert_array_equal(d1, d2)
 

@@ -30,15 +30,18 @@ What is reproduced from Mesa llvmpipe (Mesa 22.3, ``lp_setup_tri.c`` / ``lp_rast
 * Colour to UNORM8: ``rint(float32(c) * 255.0f)`` (round-half-even, float32 product).
 * Depth to UNORM24: ``rint(float32(z) * 16777215.0f)`` (round-half-even, float32 product).
 
-Structure: :func:`setup_triangles` computes a per-triangle record once (fixed-point CCW
-vertices, clipped bounding box, fill-rule biases, attribute gradients); :func:`raster_rows`
-then walks rows of a row band [row0, row1), finds each row's covered span exactly with
-integer edge functions, and shades the span.  Triangles are processed in submission order in
-every band, so bands can run in parallel threads with bit-identical results.
+Structure: :func:`raster_rows` walks indexed triangles (corner indices into per-vertex
+window coordinates and colours, as the vertex stages leave them), decides each one's facing,
+culling and colours, sets it up (:func:`setup_one`: fixed-point CCW vertices, clipped bounding
+box, fill-rule biases, attribute gradients), finds each row's covered span exactly with
+integer edge functions, and shades the span without branches (:func:`_shade_span`).
+Triangles are processed in submission order in every row band, so bands can run in parallel
+threads with bit-identical results.
 
-Public entry points: :func:`raster_triangles` (sequential) and
-:func:`raster_triangles_parallel` (row bands with ``prange``; identical output).
-The readable numpy twin is
+Public entry points: :func:`raster_indexed` (the pipeline's), and :func:`raster_triangles` /
+:func:`raster_triangles_parallel` for triangles given as (T, 3, 4) window and (T, 3, 8)
+varyings arrays.  :func:`setup_triangles` and :func:`row_span` serve kernels that walk
+triangles more than once (kernels/phong.py).  The readable numpy twin is
 :func:`softgl.kernels.raster_reference.raster_triangles_reference`.
 """
 from __future__ import annotations
@@ -147,6 +150,73 @@ def _fill_bias(dx: int, dy: int) -> int:
     return 0
 
 
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def setup_one(x0f: float, y0f: float, z0: float, q0: float, x1f: float, y1f: float, z1: float,
+              q1: float, x2f: float, y2f: float, z2: float, q2: float, width: int, height: int):
+    """Triangle setup from three window vertices (x_w, y_w, z_w, w_c): snapping, culling of
+    unrasterisable triangles, CCW edges, attribute planes.
+
+    Returns (ints, floats): ints the 13 int64 values of an isetup record (bounding box clipped
+    to the width x height buffer, CCW fixed-point vertices, fill biases), floats the 9 float64
+    values of an fsetup record (float vertex 0, screen-barycentric gradients of vertices 1 and
+    2, 1/w_c). Triangles that produce no fragments (degenerate in fixed point, non-finite,
+    w_c <= 0, off the buffer, beyond MAX_COORD) get an empty box (ints[0] > ints[1]).
+    """
+    empty = (np.int64(1), np.int64(0), np.int64(0), np.int64(0), np.int64(0), np.int64(0),
+             np.int64(0), np.int64(0), np.int64(0), np.int64(0), np.int64(0), np.int64(0),
+             np.int64(0))
+    no_planes = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    # NaN fails every comparison, so this also rejects non-finite positions.
+    if not (abs(x0f) <= MAX_COORD and abs(x1f) <= MAX_COORD and abs(x2f) <= MAX_COORD
+            and abs(y0f) <= MAX_COORD and abs(y1f) <= MAX_COORD and abs(y2f) <= MAX_COORD):
+        return empty, no_planes
+    if not (abs(z0) < np.inf and abs(z1) < np.inf and abs(z2) < np.inf):
+        return empty, no_planes
+    if not (q0 > 0.0 and q1 > 0.0 and q2 > 0.0 and q0 < np.inf and q1 < np.inf
+            and q2 < np.inf):
+        return empty, no_planes
+    sx0 = snap(x0f)
+    sy0 = snap(y0f)
+    sx1 = snap(x1f)
+    sy1 = snap(y1f)
+    sx2 = snap(x2f)
+    sy2 = snap(y2f)
+    area = (sx1 - sx0) * (sy2 - sy0) - (sx2 - sx0) * (sy1 - sy0)
+    if area == 0:
+        return empty, no_planes
+    # Samples of pixel (i, j) sit at fixed point (256 i, 256 j).
+    py0 = max(_ceil_div(min(sy0, min(sy1, sy2)), FIXED_ONE), 0)
+    py1 = min(max(sy0, max(sy1, sy2)) >> FIXED_ORDER, height - 1)
+    px0 = max(_ceil_div(min(sx0, min(sx1, sx2)), FIXED_ONE), 0)
+    px1 = min(max(sx0, max(sx1, sx2)) >> FIXED_ORDER, width - 1)
+    if py0 > py1 or px0 > px1:
+        return empty, no_planes
+    # Counter-clockwise order A, B, C in the y-up frame (llvmpipe swaps two vertices of
+    # clockwise triangles; coverage does not depend on which two).
+    if area < 0:
+        sx1, sx2 = sx2, sx1
+        sy1, sy2 = sy2, sy1
+    ints = (py0, py1, px0, px1, sx0, sy0, sx1, sy1, sx2, sy2,
+            _fill_bias(sx1 - sx0, sy1 - sy0), _fill_bias(sx2 - sx1, sy2 - sy1),
+            _fill_bias(sx0 - sx2, sy0 - sy2))
+    # Attribute planes from the float positions (llvmpipe's setup uses the unsnapped
+    # vertices): screen barycentrics l1, l2 are affine in the pixel centre.
+    fx0 = np.float64(np.float32(x0f))
+    fy0 = np.float64(np.float32(y0f))
+    ex1 = np.float64(np.float32(x1f)) - fx0
+    ey1 = np.float64(np.float32(y1f)) - fy0
+    ex2 = np.float64(np.float32(x2f)) - fx0
+    ey2 = np.float64(np.float32(y2f)) - fy0
+    det = ex1 * ey2 - ex2 * ey1
+    if det != 0.0 and abs(det) < np.inf:
+        inv_det = 1.0 / det
+    else:
+        inv_det = 0.0  # float-degenerate sliver: constant attributes of vertex 0
+    floats = (fx0, fy0, ey2 * inv_det, -ex2 * inv_det, -ey1 * inv_det, ex1 * inv_det,
+              1.0 / q0, 1.0 / q1, 1.0 / q2)
+    return ints, floats
+
+
 @numba.njit(
     "void(float64[:,:,::1], int64, int64, int64[:,::1], float64[:,::1], int64, int64)",
     cache=True,
@@ -161,95 +231,18 @@ def setup_triangles(
     t0: int,
     t1: int,
 ) -> None:
-    """Triangle setup for triangles [t0, t1): snapping, culling, edges, attribute planes.
-
-    window (T, 3, 4) float64 (x_w, y_w, z_w, w_c); writes isetup (T, 13) int64 (bounding box
-    clipped to the width x height buffer, CCW fixed-point vertices, fill biases) and fsetup
-    (T, 9) float64 (float vertex 0, screen-barycentric gradients of vertices 1 and 2, 1/w_c).
-    Skipped triangles (degenerate in fixed point, non-finite, w_c <= 0, off the buffer,
-    beyond MAX_COORD) get an empty box.
-    """
+    """:func:`setup_one` for triangles [t0, t1) of window (T, 3, 4), into the records isetup
+    (T, 13) int64 and fsetup (T, 9) float64 (for kernels that walk triangles more than once,
+    e.g. kernels/phong.py)."""
     for t in range(t0, t1):
-        isetup[t, I_PY0] = 1
-        isetup[t, I_PY1] = 0
-        x0f = window[t, 0, 0]
-        y0f = window[t, 0, 1]
-        x1f = window[t, 1, 0]
-        y1f = window[t, 1, 1]
-        x2f = window[t, 2, 0]
-        y2f = window[t, 2, 1]
-        # NaN fails every comparison, so this also rejects non-finite positions.
-        if not (abs(x0f) <= MAX_COORD and abs(x1f) <= MAX_COORD and abs(x2f) <= MAX_COORD
-                and abs(y0f) <= MAX_COORD and abs(y1f) <= MAX_COORD
-                and abs(y2f) <= MAX_COORD):
-            continue
-        z0 = window[t, 0, 2]
-        z1 = window[t, 1, 2]
-        z2 = window[t, 2, 2]
-        q0 = window[t, 0, 3]
-        q1 = window[t, 1, 3]
-        q2 = window[t, 2, 3]
-        if not (abs(z0) < np.inf and abs(z1) < np.inf and abs(z2) < np.inf):
-            continue
-        if not (q0 > 0.0 and q1 > 0.0 and q2 > 0.0 and q0 < np.inf and q1 < np.inf
-                and q2 < np.inf):
-            continue
-        sx0 = snap(x0f)
-        sy0 = snap(y0f)
-        sx1 = snap(x1f)
-        sy1 = snap(y1f)
-        sx2 = snap(x2f)
-        sy2 = snap(y2f)
-        area = (sx1 - sx0) * (sy2 - sy0) - (sx2 - sx0) * (sy1 - sy0)
-        if area == 0:
-            continue
-        # Samples of pixel (i, j) sit at fixed point (256 i, 256 j).
-        py0 = max(_ceil_div(min(sy0, min(sy1, sy2)), FIXED_ONE), 0)
-        py1 = min(max(sy0, max(sy1, sy2)) >> FIXED_ORDER, height - 1)
-        px0 = max(_ceil_div(min(sx0, min(sx1, sx2)), FIXED_ONE), 0)
-        px1 = min(max(sx0, max(sx1, sx2)) >> FIXED_ORDER, width - 1)
-        if py0 > py1 or px0 > px1:
-            continue
-        # Counter-clockwise order A, B, C in the y-up frame (llvmpipe swaps two vertices of
-        # clockwise triangles; coverage does not depend on which two).
-        if area < 0:
-            sx1, sx2 = sx2, sx1
-            sy1, sy2 = sy2, sy1
-        isetup[t, I_AX] = sx0
-        isetup[t, I_AY] = sy0
-        isetup[t, I_BX] = sx1
-        isetup[t, I_BY] = sy1
-        isetup[t, I_CX] = sx2
-        isetup[t, I_CY] = sy2
-        isetup[t, I_BIAS0] = _fill_bias(sx1 - sx0, sy1 - sy0)
-        isetup[t, I_BIAS1] = _fill_bias(sx2 - sx1, sy2 - sy1)
-        isetup[t, I_BIAS2] = _fill_bias(sx0 - sx2, sy0 - sy2)
-        # Attribute planes from the float positions (llvmpipe's setup uses the unsnapped
-        # vertices): screen barycentrics l1, l2 are affine in the pixel centre.
-        fx0 = np.float64(np.float32(x0f))
-        fy0 = np.float64(np.float32(y0f))
-        ex1 = np.float64(np.float32(x1f)) - fx0
-        ey1 = np.float64(np.float32(y1f)) - fy0
-        ex2 = np.float64(np.float32(x2f)) - fx0
-        ey2 = np.float64(np.float32(y2f)) - fy0
-        det = ex1 * ey2 - ex2 * ey1
-        if det != 0.0 and abs(det) < np.inf:
-            inv_det = 1.0 / det
-        else:
-            inv_det = 0.0  # float-degenerate sliver: constant attributes of vertex 0
-        fsetup[t, F_X0] = fx0
-        fsetup[t, F_Y0] = fy0
-        fsetup[t, F_L1DX] = ey2 * inv_det
-        fsetup[t, F_L1DY] = -ex2 * inv_det
-        fsetup[t, F_L2DX] = -ey1 * inv_det
-        fsetup[t, F_L2DY] = ex1 * inv_det
-        fsetup[t, F_IW0] = 1.0 / q0
-        fsetup[t, F_IW1] = 1.0 / q1
-        fsetup[t, F_IW2] = 1.0 / q2
-        isetup[t, I_PY0] = py0
-        isetup[t, I_PY1] = py1
-        isetup[t, I_PX0] = px0
-        isetup[t, I_PX1] = px1
+        ints, floats = setup_one(window[t, 0, 0], window[t, 0, 1], window[t, 0, 2], window[t, 0, 3],
+                                 window[t, 1, 0], window[t, 1, 1], window[t, 1, 2], window[t, 1, 3],
+                                 window[t, 2, 0], window[t, 2, 1], window[t, 2, 2], window[t, 2, 3],
+                                 width, height)
+        for k in range(N_ISETUP):
+            isetup[t, k] = ints[k]
+        for k in range(N_FSETUP):
+            fsetup[t, k] = floats[k]
 
 
 @numba.njit("int64(int64, int64, float64)", cache=True)
@@ -288,98 +281,155 @@ def row_span(isetup: np.ndarray, t: int, py: int):
     return lo, hi
 
 
-@numba.njit(
-    "void(float64[:,:,::1], float64[:,:,::1], int64[:,::1], float64[:,::1], uint8[:,:,::1],"
-    " uint32[:,::1], boolean, int64, boolean, boolean[::1], int64, int64)",
-    cache=True,
-    error_model="numpy",  # IEEE results (inf/NaN -> colour 0) instead of per-division checks
-)
-def raster_rows(
-    window: np.ndarray,
-    varyings: np.ndarray,
-    isetup: np.ndarray,
-    fsetup: np.ndarray,
-    color_buffer: np.ndarray,
-    depth_buffer: np.ndarray,
-    depth_test: bool,
-    depth_func: int,
-    depth_mask: bool,
-    color_mask: np.ndarray,
-    row0: int,
-    row1: int,
-) -> None:
-    """Rasterise all set-up triangles, in order, but only into buffer rows [row0, row1).
+# Face culling codes (glCullFace).
+CULL_NONE, CULL_FRONT, CULL_BACK, CULL_BOTH = 0, 1, 2, 3
 
-    window (T, 3, 4) float64; varyings (T, 3, 8) float64; isetup/fsetup from
-    :func:`setup_triangles`; color_buffer (H, W, 4) uint8; depth_buffer (H, W) uint32;
-    color_mask (4,) bool.  Disjoint row ranges touch disjoint pixels, so bands may run
-    concurrently; within a band triangles are processed in submission order.
+
+@numba.njit(cache=True)
+def _unorm8(c: float) -> int:
+    """float_to_unorm8 as a branch-free int32 (fmax/fmin: NaN -> 0), so span loops vectorise."""
+    c = np.fmin(np.fmax(c, 0.0), 1.0)
+    return np.int32(np.rint(np.float32(c) * _F32_255))
+
+
+@numba.njit(cache=True)
+def _unorm24(z: float) -> int:
+    """float_to_unorm24 as a branch-free int32."""
+    z = np.fmin(np.fmax(z, 0.0), 1.0)
+    return np.int32(np.rint(np.float32(z) * _F32_DEPTH))
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _shade_span(depth_buffer, color32, py, lo, hi, ry, planes, vertex_colours, depth_func,
+                write_depth, color_bits):
+    """Fragments lo..hi of row py: interpolation, depth test, colour write, without branches.
+
+    GL's depth functions are bit sets (GL_NEVER..GL_ALWAYS - 0x200: 1 less, 2 equal,
+    4 greater); a failing fragment stores back what was there. Same arithmetic, in the same
+    order, as raster_reference._raster_one."""
+    fx0, l1dx, l1dy, l2dx, l2dy, z0, z1, z2, iw0, iw1, iw2 = planes
+    r0, r1, r2, g0, g1, g2, b0, b1, b2, a0, a1, a2 = vertex_colours
+    pass_less = (depth_func & 1) != 0
+    pass_equal = (depth_func & 2) != 0
+    pass_greater = (depth_func & 4) != 0
+    keep_bits = ~color_bits
+    drow = depth_buffer[py]
+    crow = color32[py]
+    x_centre = lo + 0.5
+    for i in range(hi - lo + 1):
+        px = np.uint64(lo + i)                       # unsigned: no negative-index wraparound
+        # A float induction (exact: integers + 0.5) keeps LLVM from vectorising: spans are
+        # a few pixels long, shorter than a vector loop's set-up pays for.
+        rx = x_centre - fx0
+        x_centre += 1.0
+        l1 = l1dx * rx + l1dy * ry
+        l2 = l2dx * rx + l2dy * ry
+        l0 = 1.0 - l1 - l2
+        # Depth is linear in window space (GL 2.1 eq. 3.10), not perspective.
+        zi = _unorm24(z0 * l0 + z1 * l1 + z2 * l2)
+        stored = np.int32(drow[px])                   # 24-bit values: signed compares are exact
+        passed = ((pass_less & (zi < stored)) | (pass_equal & (zi == stored))
+                  | (pass_greater & (zi > stored)))
+        # Perspective-correct weights (GL 2.1 eq. 3.6): (l_i / w_i) / sum(l_j / w_j).
+        p0 = l0 * iw0
+        p1 = l1 * iw1
+        p2 = l2 * iw2
+        q = p0 + p1 + p2
+        inv_q = 1.0 / q
+        inv_q = inv_q if q != 0.0 else 0.0      # 0 only for absurd extrapolation
+        p0 *= inv_q
+        p1 *= inv_q
+        p2 *= inv_q
+        packed = np.uint32(_unorm8(p0 * r0 + p1 * r1 + p2 * r2)
+                           | (_unorm8(p0 * g0 + p1 * g1 + p2 * g2) << 8)
+                           | (_unorm8(p0 * b0 + p1 * b1 + p2 * b2) << 16)
+                           | (_unorm8(p0 * a0 + p1 * a1 + p2 * a2) << 24))
+        old = crow[px]
+        crow[px] = ((packed & color_bits) | (old & keep_bits)) if passed else old
+        drow[px] = np.uint32(zi) if (passed and write_depth) else np.uint32(stored)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def raster_rows(window, codes, colours, corners, provoking, flat, back_offset, front_ccw,
+                cull_mode, color32, depth_buffer, depth_func, write_depth, color_bits,
+                row0, row1):
+    """Rasterise triangles, in order, into buffer rows [row0, row1) only.
+
+    window (N, 4) float64 per vertex (x_w, y_w, z_w, w_c); codes (N,) uint8 clip outcodes (a
+    triangle with a non-zero code at any corner is skipped: it is outside, or the caller clips
+    it); colours (N, K) float64 per vertex (primary RGBA, secondary RGB, unused; the back
+    face's 8 from column back_offset, or back_offset -1); corners (T, 3) and provoking (T,)
+    vertex indices; flat: every corner takes the provoking vertex's colours; front_ccw, cull_mode
+    (CULL_*): glFrontFace and glCullFace; color32 (H, W) uint32 view of the RGBA8 buffer;
+    depth_buffer (H, W) uint32; depth_func the comparison's bits (DEPTH_ALWAYS with the test
+    off); write_depth 0/1; color_bits the uint32 mask of the colour bytes written.
+    Disjoint row ranges touch disjoint pixels, so bands may run concurrently.
     """
-    n_tri = window.shape[0]
-    write_depth = depth_test and depth_mask
-    wr = color_mask[0]
-    wg = color_mask[1]
-    wb = color_mask[2]
-    wa = color_mask[3]
-    if depth_test and depth_func == DEPTH_NEVER:
-        return
-    if not (wr or wg or wb or wa or write_depth):
-        return
-    for t in range(n_tri):
-        py_lo = max(isetup[t, I_PY0], row0)
-        py_hi = min(isetup[t, I_PY1], row1 - 1)
+    height = color32.shape[0]
+    width = color32.shape[1]
+    band_lo = row0 - 1.0        # snapping moves a vertex by less than a pixel
+    band_hi = row1 + 1.0
+    for t in range(corners.shape[0]):
+        a = corners[t, 0]
+        b = corners[t, 1]
+        c = corners[t, 2]
+        if codes[a] | codes[b] | codes[c]:
+            continue
+        x0f, y0f, z0, q0 = window[a, 0], window[a, 1], window[a, 2], window[a, 3]
+        x1f, y1f, z1, q1 = window[b, 0], window[b, 1], window[b, 2], window[b, 3]
+        x2f, y2f, z2, q2 = window[c, 0], window[c, 1], window[c, 2], window[c, 3]
+        if not (max(y0f, max(y1f, y2f)) >= band_lo and min(y0f, min(y1f, y2f)) <= band_hi):
+            continue
+        # Facing (section 3.5.1) from the float32 window-space area, as Mesa.
+        area = ((np.float32(x1f) - np.float32(x0f)) * (np.float32(y2f) - np.float32(y0f))
+                - (np.float32(x2f) - np.float32(x0f)) * (np.float32(y1f) - np.float32(y0f)))
+        if not front_ccw:
+            area = -area
+        if cull_mode == CULL_BOTH or (cull_mode == CULL_FRONT and not (area < 0)) \
+                or (cull_mode == CULL_BACK and not (area > 0)):
+            continue
+        ints, floats = setup_one(x0f, y0f, z0, q0, x1f, y1f, z1, q1, x2f, y2f, z2, q2,
+                                 width, height)
+        py_lo = max(ints[I_PY0], row0)
+        py_hi = min(ints[I_PY1], row1 - 1)
         if py_lo > py_hi:
             continue
-        px_lo = isetup[t, I_PX0]
-        px_hi = isetup[t, I_PX1]
-        ax = isetup[t, I_AX]
-        ay = isetup[t, I_AY]
-        bx = isetup[t, I_BX]
-        by = isetup[t, I_BY]
-        cx = isetup[t, I_CX]
-        cy = isetup[t, I_CY]
-        bias0 = isetup[t, I_BIAS0]
-        bias1 = isetup[t, I_BIAS1]
-        bias2 = isetup[t, I_BIAS2]
-        e0dx = bx - ax
-        e0dy = by - ay
-        e1dx = cx - bx
-        e1dy = cy - by
-        e2dx = ax - cx
-        e2dy = ay - cy
-        fx0 = fsetup[t, F_X0]
-        fy0 = fsetup[t, F_Y0]
-        l1dx = fsetup[t, F_L1DX]
-        l1dy = fsetup[t, F_L1DY]
-        l2dx = fsetup[t, F_L2DX]
-        l2dy = fsetup[t, F_L2DY]
-        iw0 = fsetup[t, F_IW0]
-        iw1 = fsetup[t, F_IW1]
-        iw2 = fsetup[t, F_IW2]
-        z0 = window[t, 0, 2]
-        z1 = window[t, 1, 2]
-        z2 = window[t, 2, 2]
+        px_lo, px_hi = ints[I_PX0], ints[I_PX1]
+        ax, ay, bx, by, cx, cy = ints[I_AX], ints[I_AY], ints[I_BX], ints[I_BY], ints[I_CX], ints[I_CY]
+        fx0, fy0 = floats[F_X0], floats[F_Y0]
+        l1dx, l1dy, l2dx, l2dy = floats[F_L1DX], floats[F_L1DY], floats[F_L2DX], floats[F_L2DY]
+        iw0, iw1, iw2 = floats[F_IW0], floats[F_IW1], floats[F_IW2]
+        # Two-sided lighting: a triangle showing its back takes the back colours.
+        base = back_offset if (back_offset >= 0 and not (area >= 0)) else 0
+        va = provoking[t] if flat else a
+        vb = provoking[t] if flat else b
+        vc = provoking[t] if flat else c
         # Colour sum (GL 2.1 section 3.9) per vertex; interpolation is linear in it.
-        r0 = varyings[t, 0, 0] + varyings[t, 0, 4]
-        r1 = varyings[t, 1, 0] + varyings[t, 1, 4]
-        r2 = varyings[t, 2, 0] + varyings[t, 2, 4]
-        g0 = varyings[t, 0, 1] + varyings[t, 0, 5]
-        g1 = varyings[t, 1, 1] + varyings[t, 1, 5]
-        g2 = varyings[t, 2, 1] + varyings[t, 2, 5]
-        b0 = varyings[t, 0, 2] + varyings[t, 0, 6]
-        b1 = varyings[t, 1, 2] + varyings[t, 1, 6]
-        b2 = varyings[t, 2, 2] + varyings[t, 2, 6]
-        a0 = varyings[t, 0, 3]
-        a1 = varyings[t, 1, 3]
-        a2 = varyings[t, 2, 3]
+        r0 = colours[va, base] + colours[va, base + 4]
+        r1 = colours[vb, base] + colours[vb, base + 4]
+        r2 = colours[vc, base] + colours[vc, base + 4]
+        g0 = colours[va, base + 1] + colours[va, base + 5]
+        g1 = colours[vb, base + 1] + colours[vb, base + 5]
+        g2 = colours[vc, base + 1] + colours[vc, base + 5]
+        b0 = colours[va, base + 2] + colours[va, base + 6]
+        b1 = colours[vb, base + 2] + colours[vb, base + 6]
+        b2 = colours[vc, base + 2] + colours[vc, base + 6]
+        a0 = colours[va, base + 3]
+        a1 = colours[vb, base + 3]
+        a2 = colours[vc, base + 3]
+        planes = (fx0, l1dx, l1dy, l2dx, l2dy, z0, z1, z2, iw0, iw1, iw2)
+        vertex_colours = (r0, r1, r2, g0, g1, g2, b0, b1, b2, a0, a1, a2)
         # Per edge, E(px) + bias = m - 256 dy px on the current row, with
         # m = dx (Y - oy) + dy ox + bias growing by 256 dx per row (exact ints).  The row's
         # span is where all three are > 0: an upper bound on px from edges with dy > 0, a
         # lower bound from dy < 0, all-or-nothing for dy == 0.
+        e0dx, e0dy = bx - ax, by - ay
+        e1dx, e1dy = cx - bx, cy - by
+        e2dx, e2dy = ax - cx, ay - cy
         y_fix = py_lo << FIXED_ORDER
-        m0 = e0dx * (y_fix - ay) + e0dy * ax + bias0
-        m1 = e1dx * (y_fix - by) + e1dy * bx + bias1
-        m2 = e2dx * (y_fix - cy) + e2dy * cx + bias2
+        m0 = e0dx * (y_fix - ay) + e0dy * ax + ints[I_BIAS0]
+        m1 = e1dx * (y_fix - by) + e1dy * bx + ints[I_BIAS1]
+        m2 = e2dx * (y_fix - cy) + e2dy * cx + ints[I_BIAS2]
         d0 = abs(e0dy) << FIXED_ORDER
         d1 = abs(e1dy) << FIXED_ORDER
         d2 = abs(e2dy) << FIXED_ORDER
@@ -412,137 +462,105 @@ def raster_rows(
             m2 += e2dx << FIXED_ORDER
             if lo > hi:
                 continue
-            ry = (py + 0.5) - fy0
-            for px in range(lo, hi + 1):
-                rx = (px + 0.5) - fx0
-                l1 = l1dx * rx + l1dy * ry
-                l2 = l2dx * rx + l2dy * ry
-                l0 = 1.0 - l1 - l2
-                # Depth is linear in window space (GL 2.1 eq. 3.10), not perspective.
-                zi = float_to_unorm24(z0 * l0 + z1 * l1 + z2 * l2)
-                if depth_test:
-                    if not depth_passes(depth_func, zi, depth_buffer[py, px]):
-                        continue
-                    if write_depth:
-                        depth_buffer[py, px] = zi
-                # Perspective-correct weights (GL 2.1 eq. 3.6): (l_i / w_i) / sum(l_j / w_j).
-                p0 = l0 * iw0
-                p1 = l1 * iw1
-                p2 = l2 * iw2
-                q = p0 + p1 + p2
-                inv_q = 1.0 / q if q != 0.0 else 0.0  # 0 only for absurd extrapolation
-                p0 *= inv_q
-                p1 *= inv_q
-                p2 *= inv_q
-                if wr:
-                    color_buffer[py, px, 0] = float_to_unorm8(p0 * r0 + p1 * r1 + p2 * r2)
-                if wg:
-                    color_buffer[py, px, 1] = float_to_unorm8(p0 * g0 + p1 * g1 + p2 * g2)
-                if wb:
-                    color_buffer[py, px, 2] = float_to_unorm8(p0 * b0 + p1 * b1 + p2 * b2)
-                if wa:
-                    color_buffer[py, px, 3] = float_to_unorm8(p0 * a0 + p1 * a1 + p2 * a2)
+            _shade_span(depth_buffer, color32, py, lo, hi, (py + 0.5) - fy0, planes,
+                        vertex_colours, depth_func, write_depth, color_bits)
 
 
-@numba.njit(
-    "void(float64[:,:,::1], float64[:,:,::1], int64[:,::1], float64[:,::1], uint8[:,:,::1],"
-    " uint32[:,::1], boolean, int64, boolean, boolean[::1], int64, int64)",
-    cache=True,
-    parallel=True,
-    error_model="numpy",
-)
-def _raster_banded(
-    window: np.ndarray,
-    varyings: np.ndarray,
-    isetup: np.ndarray,
-    fsetup: np.ndarray,
-    color_buffer: np.ndarray,
-    depth_buffer: np.ndarray,
-    depth_test: bool,
-    depth_func: int,
-    depth_mask: bool,
-    color_mask: np.ndarray,
-    band_rows: int,
-    n_workers: int,
-) -> None:
-    """Parallel setup over triangle chunks, then bands of `band_rows` rows on `n_workers`."""
-    n_tri = window.shape[0]
-    height = color_buffer.shape[0]
-    width = color_buffer.shape[1]
-    chunk = 1024
-    n_chunks = (n_tri + chunk - 1) // chunk
-    for k in numba.prange(n_chunks):
-        setup_triangles(window, width, height, isetup, fsetup, k * chunk,
-                        min(n_tri, (k + 1) * chunk))
-    # Bands are dealt out round-robin to the workers (prange chunks are contiguous, which
-    # would give one thread the top of the image and another the bottom: poor balance).
-    n_bands = (height + band_rows - 1) // band_rows
-    n_workers = max(1, min(n_workers, n_bands))
-    for worker in numba.prange(n_workers):
-        for band in range(worker, n_bands, n_workers):
-            raster_rows(window, varyings, isetup, fsetup, color_buffer, depth_buffer,
-                        depth_test, depth_func, depth_mask, color_mask, band * band_rows,
-                        min(height, (band + 1) * band_rows))
+@numba.njit(cache=True, parallel=True, error_model="numpy")
+def _raster_bands(window, codes, colours, corners, provoking, flat, back_offset, front_ccw,
+                  cull_mode, color32, depth_buffer, depth_func, write_depth, color_bits,
+                  bounds):
+    """raster_rows over the row bands [bounds[k], bounds[k+1]), one per thread."""
+    for k in numba.prange(len(bounds) - 1):
+        raster_rows(window, codes, colours, corners, provoking, flat, back_offset, front_ccw,
+                    cull_mode, color32, depth_buffer, depth_func, write_depth, color_bits,
+                    bounds[k], bounds[k + 1])
 
 
-def _prepare(window: np.ndarray, varyings: np.ndarray, color_buffer: np.ndarray,
-             depth_buffer: np.ndarray, depth_func: int, color_mask: np.ndarray
-             ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Validate shapes/dtypes and return C-contiguous float64 inputs and a bool (4,) mask."""
-    if not DEPTH_NEVER <= int(depth_func) <= DEPTH_ALWAYS:
-        raise ValueError(f"depth_func must be 0..7 (GL_NEVER..GL_ALWAYS - 0x200), got {depth_func}")
-    win = np.ascontiguousarray(window, dtype=np.float64)
-    var = np.ascontiguousarray(varyings, dtype=np.float64)
-    if win.ndim != 3 or win.shape[1:] != (3, 4):
-        raise ValueError(f"window must be (T, 3, 4), got {win.shape}")
-    if var.shape != (win.shape[0], 3, N_VARYINGS):
-        raise ValueError(f"varyings must be ({win.shape[0]}, 3, 8), got {var.shape}")
+def _check_buffers(color_buffer: np.ndarray, depth_buffer: np.ndarray) -> None:
     if (color_buffer.dtype != np.uint8 or color_buffer.ndim != 3 or color_buffer.shape[2] != 4
             or not color_buffer.flags.c_contiguous):
         raise ValueError("color_buffer must be a C-contiguous (H, W, 4) uint8 array")
     if (depth_buffer.dtype != np.uint32 or depth_buffer.shape != color_buffer.shape[:2]
             or not depth_buffer.flags.c_contiguous):
         raise ValueError("depth_buffer must be a C-contiguous (H, W) uint32 array")
-    mask = np.ascontiguousarray(np.asarray(color_mask).astype(bool).reshape(4))
-    return win, var, mask
+
+
+def raster_indexed(window: np.ndarray, codes: np.ndarray, colours: np.ndarray,
+                   corners: np.ndarray, provoking: np.ndarray, flat: bool, back_offset: int,
+                   front_ccw: bool, cull_mode: int, color_buffer: np.ndarray,
+                   depth_buffer: np.ndarray, depth_test: bool, depth_func: int,
+                   depth_mask: bool, color_mask: np.ndarray, bands: int = 1) -> None:
+    """Rasterise indexed triangles in order into the framebuffer, like llvmpipe (module
+    docstring), with facing, culling and the front/back and flat/smooth colour choice of each
+    triangle decided here from its corners (so no per-triangle arrays are built).
+
+    window (N, 4) float64 [x_w, y_w, z_w, w_c]; codes (N,) uint8 (triangles touching a non-zero
+    code are skipped); colours (N, K) float64 [primary RGBA, secondary RGB, unused] (+ the back
+    face's 8 at back_offset >= 0); corners (T, 3), provoking (T,) int64; cull_mode CULL_*;
+    color_buffer (H, W, 4) uint8; depth_buffer (H, W) uint32; depth_func DEPTH_*;
+    color_mask (4,) write enables. bands > 1 splits the rows into that many bands drawn by
+    parallel threads (identical result).
+    """
+    if not DEPTH_NEVER <= int(depth_func) <= DEPTH_ALWAYS:
+        raise ValueError(f"depth_func must be 0..7 (GL_NEVER..GL_ALWAYS - 0x200), got {depth_func}")
+    _check_buffers(color_buffer, depth_buffer)
+    mask = np.asarray(color_mask).astype(bool).reshape(4)
+    color_bits = np.uint32(sum(0xFF << (8 * i) for i in range(4) if mask[i]))
+    write_depth = np.uint32(bool(depth_test) and bool(depth_mask))
+    func = np.uint32(depth_func if depth_test else DEPTH_ALWAYS)
+    if len(corners) == 0 or func == DEPTH_NEVER or not (color_bits or write_depth):
+        return
+    height = color_buffer.shape[0]
+    args = (np.ascontiguousarray(window, np.float64), np.ascontiguousarray(codes, np.uint8),
+            np.ascontiguousarray(colours, np.float64), np.ascontiguousarray(corners, np.int64),
+            np.ascontiguousarray(provoking, np.int64), bool(flat), int(back_offset),
+            bool(front_ccw), int(cull_mode), color_buffer.view(np.uint32).reshape(height, -1),
+            depth_buffer, func, write_depth, color_bits)
+    if bands > 1:
+        bounds = np.linspace(0, height, min(bands, height) + 1).astype(np.int64)
+        _raster_bands(*args, bounds)
+    else:
+        raster_rows(*args, 0, height)
+
+
+def _as_indexed(window: np.ndarray, varyings: np.ndarray):
+    """(T, 3, 4) window and (T, 3, 8) varyings -> the per-vertex arrays of raster_indexed."""
+    win = np.asarray(window, dtype=np.float64)
+    var = np.asarray(varyings, dtype=np.float64)
+    if win.ndim != 3 or win.shape[1:] != (3, 4):
+        raise ValueError(f"window must be (T, 3, 4), got {win.shape}")
+    if var.shape != (win.shape[0], 3, N_VARYINGS):
+        raise ValueError(f"varyings must be ({win.shape[0]}, 3, 8), got {var.shape}")
+    n = 3 * win.shape[0]
+    corners = np.arange(n, dtype=np.int64).reshape(-1, 3)
+    return win.reshape(n, 4), np.zeros(n, np.uint8), var.reshape(n, N_VARYINGS), corners
 
 
 def raster_triangles(window: np.ndarray, varyings: np.ndarray, color_buffer: np.ndarray,
                      depth_buffer: np.ndarray,
                      depth_test: bool, depth_func: int, depth_mask: bool,
-                     color_mask: np.ndarray) -> None:
+                     color_mask: np.ndarray, bands: int = 1) -> None:
     """Rasterise triangles in order into the framebuffer, like llvmpipe (see module docstring).
 
     window: (T, 3, 4) float64 per vertex (x_w, y_w, z_w, w_c), window pixels, origin
     bottom-left; varyings: (T, 3, 8) float32/float64 (primary RGBA, secondary RGB, unused);
     color_buffer: (H, W, 4) uint8, row 0 = bottom; depth_buffer: (H, W) uint32 24-bit depth;
     depth_func: DEPTH_NEVER..DEPTH_ALWAYS; color_mask: (4,) bool/uint8 write enables for RGBA.
-    Writes the buffers in place.
+    Writes the buffers in place. (Facing and colour choice are already made: no culling.)
     """
-    win, var, mask = _prepare(window, varyings, color_buffer, depth_buffer, depth_func,
-                              color_mask)
-    height, width = color_buffer.shape[:2]
-    isetup = np.empty((win.shape[0], N_ISETUP), dtype=np.int64)
-    fsetup = np.empty((win.shape[0], N_FSETUP), dtype=np.float64)
-    setup_triangles(win, width, height, isetup, fsetup, 0, win.shape[0])
-    raster_rows(win, var, isetup, fsetup, color_buffer, depth_buffer, bool(depth_test),
-                int(depth_func), bool(depth_mask), mask, 0, height)
+    win, codes, colours, corners = _as_indexed(window, varyings)
+    raster_indexed(win, codes, colours, corners, corners[:, 2], False, -1, True, CULL_NONE,
+                   color_buffer, depth_buffer, depth_test, depth_func, depth_mask, color_mask,
+                   bands)
 
 
 def raster_triangles_parallel(window: np.ndarray, varyings: np.ndarray,
                               color_buffer: np.ndarray, depth_buffer: np.ndarray,
                               depth_test: bool, depth_func: int, depth_mask: bool,
-                              color_mask: np.ndarray, band_rows: int = 16) -> None:
-    """Same arguments and bit-identical result as :func:`raster_triangles`, multithreaded.
-
-    Triangle setup runs in parallel chunks; then the rows are cut into bands of `band_rows`
-    (>= 1) dealt round-robin to ``numba.get_num_threads()`` workers.  Each band walks all
-    triangles in submission order and bands own disjoint pixels, hence the identical output.
-    """
-    win, var, mask = _prepare(window, varyings, color_buffer, depth_buffer, depth_func,
-                              color_mask)
-    isetup = np.empty((win.shape[0], N_ISETUP), dtype=np.int64)
-    fsetup = np.empty((win.shape[0], N_FSETUP), dtype=np.float64)
-    _raster_banded(win, var, isetup, fsetup, color_buffer, depth_buffer, bool(depth_test),
-                   int(depth_func), bool(depth_mask), mask, max(1, int(band_rows)),
-                   numba.get_num_threads())
+                              color_mask: np.ndarray, bands: int = 0) -> None:
+    """Same arguments and bit-identical result as :func:`raster_triangles`, on row bands drawn
+    by parallel threads (bands = 0: one per numba thread). Bands own disjoint pixels and walk
+    the triangles in submission order, hence the identical output."""
+    raster_triangles(window, varyings, color_buffer, depth_buffer, depth_test, depth_func,
+                     depth_mask, color_mask, bands or max(2, numba.get_num_threads()))

@@ -169,6 +169,75 @@ def screen_triangles(state: GLState, batch: VertexBatch):
         yield ScreenTriangles(window, varyings)
 
 
+def _project(state: GLState, clip: np.ndarray):
+    """Section 2.11.1 per vertex: window (N, 4) [x_w, y_w, z_w, w_c] and outcodes (N,) uint8."""
+    from ..kernels.triangles import project_vertices
+
+    raster = state.raster
+    window = np.empty((len(clip), 4))
+    codes = np.empty(len(clip), np.uint8)
+    project_vertices(np.ascontiguousarray(clip), np.asarray(raster.viewport, np.float64),
+                     np.asarray(raster.depth_range, np.float64), window, codes)
+    return window, codes
+
+
+def _add_clipped_pieces(state: GLState, clip, window, codes, per_vertex, corners, provoking, flat):
+    """Section 2.12 for the triangles that cross a clip plane: their pieces are appended as
+    new vertices (code 0) and new corners placed right after the triangle they come from (which
+    the rasteriser skips by its codes), so primitive order is kept. Returns the five arrays."""
+    c = codes[corners]
+    crossing = ((c[:, 0] | c[:, 1] | c[:, 2]) != 0) & ((c[:, 0] & c[:, 1] & c[:, 2]) == 0)
+    need = np.flatnonzero(crossing)
+    if len(need) == 0:
+        return window, codes, per_vertex, corners, provoking
+    values = flat_corners(per_vertex, provoking[need]) if flat else smooth_corners(per_vertex, corners[need])
+    piece_clip, piece_values, source = clip_triangles(clip[corners[need]], values)
+    piece_window = to_window(piece_clip, state.raster.viewport, state.raster.depth_range)
+    new = len(window) + np.arange(3 * len(piece_window), dtype=np.int64).reshape(-1, 3)
+    order = np.argsort(np.concatenate([np.arange(len(corners)), need[source]]), kind="stable")
+    return (np.concatenate([window, piece_window.reshape(-1, 4)]),
+            np.concatenate([codes, np.zeros(new.size, np.uint8)]),
+            np.concatenate([per_vertex, piece_values.reshape(new.size, -1)]),
+            np.concatenate([corners, new])[order],
+            # a flat piece has the provoking colours at every corner already
+            np.concatenate([provoking, new[:, 0]])[order])
+
+
+def draw_triangles(state: GLState, framebuffer: Framebuffer, batch: VertexBatch) -> None:
+    """Filled triangles with per-vertex (Gouraud or flat) colours, straight from the lit
+    vertices: the rasteriser reads each triangle's corners through its indices and decides
+    facing, culling and the face's colours itself (kernels/raster.raster_indexed), so no
+    per-triangle arrays are built. Same result as rasterising screen_triangles()."""
+    from ..kernels.raster import raster_indexed
+
+    if batch.mode not in TRIANGLE_MODES or len(batch.positions) == 0:
+        return
+    eye, clip, normals = _transform(state, batch)
+    corners, provoking = _corners(batch, clip)
+    per_vertex, two_sided = _lit_vertices(state, batch, eye, normals)
+    flat = state.raster.shade_model == "flat"
+    window, codes = _project(state, clip)
+    if codes.any():
+        window, codes, per_vertex, corners, provoking = _add_clipped_pieces(
+            state, clip, window, codes, per_vertex, corners, provoking, flat)
+    raster = state.raster
+    raster_indexed(window, codes, per_vertex, corners, provoking, flat, 8 if two_sided else -1,
+                   raster.front_face_ccw, _CULL_MODES[raster.cull_face_mode] if raster.cull_face else 0,
+                   framebuffer.color, framebuffer.depth, bool(raster.depth_test),
+                   DEPTH_FUNCS.index(raster.depth_func), bool(raster.depth_mask),
+                   np.array(raster.color_mask, np.bool_), bands=raster_bands(len(corners), framebuffer))
+
+
+def raster_bands(n_triangles: int, framebuffer: Framebuffer) -> int:
+    """Row bands for the rasteriser: one per thread when the draw is big enough to pay for
+    waking them."""
+    import numba
+
+    if n_triangles >= 256 and framebuffer.width * framebuffer.height >= 128 * 128:
+        return numba.get_num_threads()
+    return 1
+
+
 def _chunks(count: int):
     return [slice(start, start + TRIANGLE_CHUNK) for start in range(0, count, TRIANGLE_CHUNK)]
 
@@ -290,6 +359,9 @@ def _draw_batch(state: GLState, framebuffer: Framebuffer, batch: VertexBatch) ->
         return [] if render else [prims]
     if render and _uses_polygon_mode(state):
         draw_polygon_mode(state, framebuffer, batch)
+        return []
+    if render and not (state.raster.shade_model == "phong" and state.lighting):
+        draw_triangles(state, framebuffer, batch)
         return []
     groups = []
     for triangles in screen_triangles(state, batch):
