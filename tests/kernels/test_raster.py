@@ -529,3 +529,21 @@ def test_attribute_planes_use_float_positions_vs_mesa(mesa):
         assert diff.max() <= 1
         mismatches.append(int((diff > 0).sum()))
     assert mismatches[0] <= 2 and mismatches[1] >= 20, mismatches
+
+
+def test_balanced_bands_split_the_work_by_hand():
+    # Two equal 9x9-pixel boxes, one low (rows 2..10) and one high (rows 60..68) on a 100-row
+    # buffer: two bands meet just above the lower box's middle row (6), where half the work is.
+    win = with_w(np.array([[[2, 2, 0.5], [11, 2, 0.5], [2, 11, 0.5]],
+                           [[2, 60, 0.5], [11, 60, 0.5], [2, 69, 0.5]]], float))
+    isetup = np.empty((2, R.N_ISETUP), np.int64)
+    fsetup = np.empty((2, R.N_FSETUP))
+    R.setup_triangles(win, 20, 100, isetup, fsetup, 0, 2)
+    assert isetup[:, :2].tolist() == [[2, 10], [60, 68]]
+    assert R.balanced_bands(isetup, 100, 2, 0.0).tolist() == [0, 7, 100]
+    # Three bands: the third boundary falls at the upper box's middle row (64).
+    assert R.balanced_bands(isetup, 100, 3, 0.0).tolist() == [0, 7, 65, 100]
+    # Nothing to draw: all work is zero, bands still cover the rows in order.
+    empty = np.array([[1, 0] + [0] * (R.N_ISETUP - 2)], np.int64)
+    b = R.balanced_bands(empty, 100, 4, 1.0)
+    assert b[0] == 0 and b[-1] == 100 and (np.diff(b) >= 0).all()

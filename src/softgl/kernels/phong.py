@@ -28,7 +28,7 @@ import numpy as np
 
 from .raster import (DEPTH_NEVER, I_PY0, I_PY1, F_IW0, F_IW1, F_IW2, F_L1DX, F_L1DY, F_L2DX,
                      F_L2DY, F_X0, F_Y0, N_FSETUP, N_ISETUP, depth_passes, float_to_unorm8,
-                     float_to_unorm24, row_span, setup_triangles)
+                     float_to_unorm24, row_span, setup_triangles, balanced_bands)
 
 N_LIGHT = 25
 N_MATERIAL = 17
@@ -201,25 +201,28 @@ def raster_phong_rows(window, varyings, front, isetup, fsetup, color_buffer, dep
 
 
 @numba.njit(cache=True, parallel=True)
-def _raster_phong_banded(window, varyings, front, isetup, fsetup, color_buffer, depth_buffer,
-                         depth_test, depth_func, depth_mask, color_mask, lights, materials,
-                         tracked, model, band_rows):
-    """Triangle setup in parallel chunks, then bands of `band_rows` rows in parallel."""
+def _setup_parallel(window, width, height, isetup, fsetup):
+    """setup_triangles over chunks of triangles in parallel."""
     n_tri = window.shape[0]
-    height, width = color_buffer.shape[0], color_buffer.shape[1]
     chunk = 1024
     for k in numba.prange((n_tri + chunk - 1) // chunk):
         setup_triangles(window, width, height, isetup, fsetup, k * chunk, min(n_tri, (k + 1) * chunk))
-    n_bands = (height + band_rows - 1) // band_rows
-    for band in numba.prange(n_bands):
+
+
+@numba.njit(cache=True, parallel=True)
+def _raster_phong_banded(window, varyings, front, isetup, fsetup, color_buffer, depth_buffer,
+                         depth_test, depth_func, depth_mask, color_mask, lights, materials,
+                         tracked, model, bounds):
+    """raster_phong_rows over the row bands [bounds[k], bounds[k+1]), one per thread."""
+    for k in numba.prange(len(bounds) - 1):
         raster_phong_rows(window, varyings, front, isetup, fsetup, color_buffer, depth_buffer,
                           depth_test, depth_func, depth_mask, color_mask, lights, materials,
-                          tracked, model, band * band_rows, min(height, (band + 1) * band_rows))
+                          tracked, model, bounds[k], bounds[k + 1])
 
 
 def raster_phong(window, varyings, front, color_buffer, depth_buffer, depth_test: bool,
                  depth_func: int, depth_mask: bool, color_mask, lights, materials, tracked,
-                 model, parallel: bool = True, band_rows: int = 8) -> None:
+                 model, parallel: bool = True) -> None:
     """Rasterise and light triangles per pixel into the framebuffer (see module docstring for
     the packed inputs). window (T, 3, 4) float64; varyings (T, 3, 10) float64; front (T,) bool."""
     win = np.ascontiguousarray(window, dtype=np.float64)
@@ -227,7 +230,9 @@ def raster_phong(window, varyings, front, color_buffer, depth_buffer, depth_test
     height, width = color_buffer.shape[:2]
     isetup = np.empty((win.shape[0], N_ISETUP), dtype=np.int64)
     fsetup = np.empty((win.shape[0], N_FSETUP), dtype=np.float64)
-    if not parallel:
+    if parallel:
+        _setup_parallel(win, width, height, isetup, fsetup)
+    else:
         setup_triangles(win, width, height, isetup, fsetup, 0, win.shape[0])
     mask = np.ascontiguousarray(np.asarray(color_mask).astype(bool).reshape(4))
     args = (win, var, np.ascontiguousarray(front, dtype=np.bool_), isetup, fsetup, color_buffer,
@@ -237,6 +242,9 @@ def raster_phong(window, varyings, front, color_buffer, depth_buffer, depth_test
             np.ascontiguousarray(tracked, dtype=np.bool_),
             np.ascontiguousarray(model, dtype=np.float64))
     if parallel:
-        _raster_phong_banded(*args, max(1, int(band_rows)))
+        # Each band walks every triangle, so there is one band per thread, cut where the
+        # estimated work balances (a triangle's set-up counted as two lit fragments).
+        bounds = balanced_bands(isetup, height, max(1, numba.get_num_threads()), 2.0)
+        _raster_phong_banded(*args, bounds)
     else:
         raster_phong_rows(*args, 0, height)

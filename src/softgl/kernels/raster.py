@@ -245,6 +245,36 @@ def setup_triangles(
             fsetup[t, k] = floats[k]
 
 
+@numba.njit(cache=True)
+def balanced_bands(isetup: np.ndarray, height: int, n_bands: int, triangle_cost: float) -> np.ndarray:
+    """Row bounds (n_bands + 1,) int64 cutting [0, height) into bands of about equal work, for
+    one thread each: a set-up triangle costs `triangle_cost` plus its box's half-area, counted
+    at its box's middle row (exact balance does not matter, only that no thread idles long)."""
+    work = np.zeros(height + 1)
+    total = 0.0
+    for t in range(isetup.shape[0]):
+        py0, py1 = isetup[t, I_PY0], isetup[t, I_PY1]
+        if py0 > py1:
+            continue
+        w = triangle_cost + 0.5 * (py1 - py0 + 1) * (isetup[t, I_PX1] - isetup[t, I_PX0] + 1)
+        work[(py0 + py1) // 2] += w
+        total += w
+    bounds = np.empty(n_bands + 1, np.int64)
+    bounds[0] = 0
+    bounds[n_bands] = height
+    k = 1
+    acc = 0.0
+    for row in range(height):
+        acc += work[row]
+        while k < n_bands and acc >= total * k / n_bands:
+            bounds[k] = row + 1
+            k += 1
+    while k < n_bands:
+        bounds[k] = height
+        k += 1
+    return bounds
+
+
 @numba.njit("int64(int64, int64, float64)", cache=True)
 def _floor_div(n: int, d: int, inv_d: float) -> int:
     """Exact floor(n / d) for d > 0: a float estimate (no slow int64 division), then fixed up."""

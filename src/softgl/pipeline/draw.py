@@ -194,13 +194,13 @@ def _add_clipped_pieces(state: GLState, clip, window, codes, per_vertex, corners
     piece_clip, piece_values, source = clip_triangles(clip[corners[need]], values)
     piece_window = to_window(piece_clip, state.raster.viewport, state.raster.depth_range)
     new = len(window) + np.arange(3 * len(piece_window), dtype=np.int64).reshape(-1, 3)
-    order = np.argsort(np.concatenate([np.arange(len(corners)), need[source]]), kind="stable")
+    after = need[source] + 1          # each piece goes right after the triangle it comes from
     return (np.concatenate([window, piece_window.reshape(-1, 4)]),
             np.concatenate([codes, np.zeros(new.size, np.uint8)]),
             np.concatenate([per_vertex, piece_values.reshape(new.size, -1)]),
-            np.concatenate([corners, new])[order],
+            np.insert(corners, after, new, axis=0),
             # a flat piece has the provoking colours at every corner already
-            np.concatenate([provoking, new[:, 0]])[order])
+            np.insert(provoking, after, new[:, 0]))
 
 
 def draw_triangles(state: GLState, framebuffer: Framebuffer, batch: VertexBatch) -> None:
@@ -212,11 +212,9 @@ def draw_triangles(state: GLState, framebuffer: Framebuffer, batch: VertexBatch)
 
     if batch.mode not in TRIANGLE_MODES or len(batch.positions) == 0:
         return
-    eye, clip, normals = _transform(state, batch)
+    clip, per_vertex, two_sided, window, codes = _vertex_stage(state, batch)
     corners, provoking = _corners(batch, clip)
-    per_vertex, two_sided = _lit_vertices(state, batch, eye, normals)
     flat = state.raster.shade_model == "flat"
-    window, codes = _project(state, clip)
     if codes.any():
         window, codes, per_vertex, corners, provoking = _add_clipped_pieces(
             state, clip, window, codes, per_vertex, corners, provoking, flat)
@@ -226,6 +224,46 @@ def draw_triangles(state: GLState, framebuffer: Framebuffer, batch: VertexBatch)
                    framebuffer.color, framebuffer.depth, bool(raster.depth_test),
                    DEPTH_FUNCS.index(raster.depth_func), bool(raster.depth_mask),
                    np.array(raster.color_mask, np.bool_), bands=raster_bands(len(corners), framebuffer))
+
+
+# The vertex stages run on this many vertices at a time: their temporaries (lighting's are
+# about 300 bytes a vertex) then stay small whatever the draw's size.
+VERTEX_BLOCK = 1 << 16
+
+
+def _vertex_rows(batch: VertexBatch, rows: slice) -> VertexBatch:
+    """The batch's vertices `rows` (per-vertex arrays sliced; no elements)."""
+    n = len(batch.positions)
+
+    def cut(a):
+        return a[rows] if np.ndim(a) and len(a) == n else a
+
+    materials = None if batch.materials is None else tuple(
+        m._replace(**{f: cut(getattr(m, f)) for f in m._fields}) for m in batch.materials)
+    return VertexBatch(batch.mode, batch.positions[rows], batch.normals[rows], batch.colors[rows],
+                       materials=materials)
+
+
+def _vertex_stage(state: GLState, batch: VertexBatch):
+    """Transform, lighting and viewport for every vertex, VERTEX_BLOCK vertices at a time.
+
+    Returns clip (N, 4), per-vertex colours (N, 8 or 16, see _lit_vertices), whether two-sided,
+    window (N, 4) and outcodes (N,)."""
+    n = len(batch.positions)
+    clip = np.empty((n, 4))
+    window = np.empty((n, 4))
+    codes = np.empty(n, np.uint8)
+    per_vertex, two_sided = None, False
+    for start in range(0, n, VERTEX_BLOCK):
+        rows = slice(start, min(n, start + VERTEX_BLOCK))
+        block = batch if n <= VERTEX_BLOCK else _vertex_rows(batch, rows)
+        eye, clip[rows], normals = _transform(state, block)
+        lit, two_sided = _lit_vertices(state, block, eye, normals)
+        if per_vertex is None:
+            per_vertex = np.empty((n, lit.shape[1]))
+        per_vertex[rows] = lit
+        window[rows], codes[rows] = _project(state, clip[rows])
+    return clip, per_vertex, two_sided, window, codes
 
 
 def raster_bands(n_triangles: int, framebuffer: Framebuffer) -> int:
