@@ -50,8 +50,8 @@ class Settings:
     """Repeat counts: ``repeats`` rounds at most, fewer when a case would take longer than
     ``budget`` seconds (never fewer than ``min_repeats``)."""
 
-    warmup: int = 2
-    repeats: int = 11
+    warmup: int = 5
+    repeats: int = 31
     min_repeats: int = 3
     budget: float = 8.0
     subprocess_runs: int = 3

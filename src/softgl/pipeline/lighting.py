@@ -133,8 +133,8 @@ def shade(eye_positions: np.ndarray, normals: np.ndarray, material: MaterialArra
 
 def clamp_colors(colors: np.ndarray) -> np.ndarray:
     """Section 2.14.6: clamp to [0, 1]; NaN (from degenerate input) becomes 0."""
-    out = np.clip(colors, 0.0, 1.0)
-    return np.nan_to_num(out, nan=0.0, copy=False)
+    out = np.fmax(colors, 0.0)          # fmax/fmin take the number over a NaN
+    return np.fmin(out, 1.0, out=out)
 
 
 def light_batch(eye_positions: np.ndarray, normals: np.ndarray, colors: np.ndarray,
