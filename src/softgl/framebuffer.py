@@ -32,9 +32,17 @@ class Framebuffer:
     def clear(self, color: bool, depth: bool, clear_color, clear_depth: float,
               color_mask=(True, True, True, True), depth_mask: bool = True) -> None:
         """glClear: the masks limit which channels / whether depth is written (section 4.2.3)."""
+        mask = np.asarray(color_mask, bool)
+        if color and mask.all() and depth and depth_mask and self.width * self.height >= 128 * 128:
+            from .kernels.clear import fill_buffers
+
+            # Both buffers in one pass of both threads (a cleared 640x480 frame is 2.4 MB).
+            fill_buffers(self.color.view(np.uint32).reshape(self.height, self.width),
+                         np.uint32(color_to_unorm8(clear_color).view(np.uint32)[0]), True,
+                         self.depth, np.uint32(depth_to_unorm24(clear_depth)), True)
+            return
         if color:
             value = color_to_unorm8(clear_color)
-            mask = np.asarray(color_mask, bool)
             if mask.all():
                 # One 32-bit fill is ~70x faster than broadcasting the 4-byte pixel.
                 self.color.view(np.uint32).fill(int(value.view(np.uint32)[0]))
