@@ -86,27 +86,22 @@ def perspective_matrix(fovy: float, aspect: float, zNear: float, zFar: float) ->
     return m
 
 
-def _normalize_f32(v: np.ndarray) -> np.ndarray:
-    """libGLU's normalize(float v[3]): float32 sum of squares, sqrt in double
-    rounded back to float, float32 division; a zero vector is left unchanged."""
+def _normalize_f32(v: tuple) -> tuple:
+    """libGLU's normalize(float v[3]) on three np.float32 scalars: float32 sum of squares, sqrt
+    in double rounded back to float, float32 division; a zero vector is left unchanged."""
     s = np.float32(v[0] * v[0]) + np.float32(v[1] * v[1])
     s = np.float32(s + np.float32(v[2] * v[2]))
     r = np.float32(math.sqrt(float(s)))
     if r == 0.0:
         return v
-    return (v / r).astype(np.float32)
+    return v[0] / r, v[1] / r, v[2] / r
 
 
-def _cross_f32(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Float32 cross product a x b, each component rounded as C float arithmetic."""
-    return np.array(
-        [
-            np.float32(a[1] * b[2]) - np.float32(a[2] * b[1]),
+def _cross_f32(a: tuple, b: tuple) -> tuple:
+    """Float32 cross product a x b of np.float32 scalar triples, rounded as C float arithmetic."""
+    return (np.float32(a[1] * b[2]) - np.float32(a[2] * b[1]),
             np.float32(a[2] * b[0]) - np.float32(a[0] * b[2]),
-            np.float32(a[0] * b[1]) - np.float32(a[1] * b[0]),
-        ],
-        dtype=np.float32,
-    )
+            np.float32(a[0] * b[1]) - np.float32(a[1] * b[0]))
 
 
 def lookat_rotation(
@@ -120,19 +115,19 @@ def lookat_rotation(
     rotation): rows of the 3x3 block are side, up, -forward.
     """
     # libGLU project.c does the whole basis in float: forward = normalize(center - eye),
-    # side = normalize(forward x up), up' = side x forward (not renormalised).
-    forward = np.array(
-        [float(centerX) - float(eyeX), float(centerY) - float(eyeY), float(centerZ) - float(eyeZ)],
-        dtype=np.float32,
-    )
-    up = np.array([upX, upY, upZ], dtype=np.float32)
+    # side = normalize(forward x up), up' = side x forward (not renormalised). Scalars, not
+    # small arrays: the same float32 operations at a tenth of the cost.
+    f32 = np.float32
+    forward = (f32(float(centerX) - float(eyeX)), f32(float(centerY) - float(eyeY)),
+               f32(float(centerZ) - float(eyeZ)))
+    up = (f32(upX), f32(upY), f32(upZ))
     forward = _normalize_f32(forward)
     side = _normalize_f32(_cross_f32(forward, up))
     up = _cross_f32(side, forward)
     m = np.eye(4, dtype=np.float32)
     m[:3, 0] = side
     m[:3, 1] = up
-    m[:3, 2] = -forward
+    m[:3, 2] = (-forward[0], -forward[1], -forward[2])
     return m
 
 

@@ -87,7 +87,7 @@ def glPopMatrix(ctx):
 
 def _f32(*values):
     # The f variants take GLfloat arguments: round through float32 as C would.
-    return [float(np.float32(v)) for v in values]
+    return np.array(values, np.float64).astype(np.float32).tolist()
 
 
 @command

@@ -25,9 +25,14 @@ from .records import MaterialArrays
 
 def _unit3(x, y, z):
     """Normalise vectors given as component arrays; zero vectors stay zero."""
+    return _unit3_length(x, y, z)[:3]
+
+
+def _unit3_length(x, y, z):
+    """(x, y, z) normalised, and its length."""
     length = np.sqrt(x * x + y * y + z * z)
     inv = np.divide(1.0, length, out=np.zeros_like(length), where=length > 0.0)
-    return x * inv, y * inv, z * inv
+    return x * inv, y * inv, z * inv, length
 
 
 def material_arrays(material: Material, tracked: tuple[str, ...], colors: np.ndarray | None) -> MaterialArrays:
@@ -76,10 +81,12 @@ def shade(eye_positions: np.ndarray, normals: np.ndarray, material: MaterialArra
             lp = light.position
             if light.is_positional:
                 lx, ly, lz = lp[0] / lp[3] - px, lp[1] / lp[3] - py, lp[2] / lp[3] - pz  # VP_pli
-                distance = np.sqrt(lx * lx + ly * ly + lz * lz)
-                lx, ly, lz = _unit3(lx, ly, lz)
-                attenuation = 1.0 / (light.constant_attenuation + light.linear_attenuation * distance
-                                     + light.quadratic_attenuation * distance * distance)
+                lx, ly, lz, distance = _unit3_length(lx, ly, lz)
+                if light.linear_attenuation == 0.0 and light.quadratic_attenuation == 0.0:
+                    attenuation = np.float64(1.0) / light.constant_attenuation   # the default: none
+                else:
+                    attenuation = 1.0 / (light.constant_attenuation + light.linear_attenuation * distance
+                                         + light.quadratic_attenuation * distance * distance)
             else:
                 length = float(np.sqrt(lp[0] ** 2 + lp[1] ** 2 + lp[2] ** 2))
                 inv = 1.0 / length if length > 0.0 else 0.0
@@ -110,11 +117,10 @@ def shade(eye_positions: np.ndarray, normals: np.ndarray, material: MaterialArra
             else:
                 hx, hy, hz = _unit3(lx + ex, ly + ey, lz + ez)                    # h
                 cos_specular = nx * hx + ny * hy + nz * hz
-            # f_i: no specular where n . VP_pli <= 0; the power only where it can be non-zero.
+            # f_i: no specular where n . VP_pli <= 0 (the power only computed where f_i = 1);
+            # max(n . h, 0)^s with 0^0 = 1.
             power = np.zeros(count)
-            shine = np.flatnonzero((n_dot_l > 0.0) & (cos_specular > 0.0))
-            power[shine] = cos_specular[shine] ** shininess[shine]
-            power[(n_dot_l > 0.0) & ~(cos_specular > 0.0) & (shininess == 0.0)] = 1.0   # 0^0 = 1
+            np.power(np.maximum(cos_specular, 0.0), shininess, out=power, where=n_dot_l > 0.0)
             if np.ndim(factor) or factor != 1.0:
                 power *= factor
             specular_sum += power * specular_colour

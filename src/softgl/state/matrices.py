@@ -2,6 +2,7 @@
 spec (column vectors: eye = modelview @ object), i.e. the transpose of GL's memory order."""
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -48,18 +49,20 @@ def scaling(x: float, y: float, z: float) -> np.ndarray:
 
 
 def rotation(angle_degrees: float, x: float, y: float, z: float) -> np.ndarray:
-    """GL 2.1 section 2.11.2, glRotate: rotation about the unit vector u = (x, y, z)/|(x, y, z)|."""
-    norm = float(np.sqrt(x * x + y * y + z * z))
-    m = np.eye(4)
+    """GL 2.1 section 2.11.2, glRotate: rotation about the unit vector u = (x, y, z)/|(x, y, z)|,
+    R = u u^T + cos(theta) (I - u u^T) + sin(theta) S(u), S the cross-product matrix."""
+    norm = math.sqrt(x * x + y * y + z * z)
     if norm == 0.0:
-        return m  # Mesa leaves the matrix unchanged for a zero axis.
+        return np.eye(4)  # Mesa leaves the matrix unchanged for a zero axis.
     with np.errstate(all="ignore"):
-        u = np.array([x, y, z]) / norm
+        u = (x / norm, y / norm, z / norm)
         theta = np.radians(angle_degrees)
-        c, s = np.cos(theta), np.sin(theta)
-    skew = np.array([[0.0, -u[2], u[1]], [u[2], 0.0, -u[0]], [-u[1], u[0], 0.0]])
-    m[:3, :3] = np.outer(u, u) + c * (np.eye(3) - np.outer(u, u)) + s * skew
-    return m
+        c, s = float(np.cos(theta)), float(np.sin(theta))
+    skew = ((0.0, -u[2], u[1]), (u[2], 0.0, -u[0]), (-u[1], u[0], 0.0))
+    # Element by element, the same operations in the same order as the matrix expression.
+    rows = [[u[i] * u[j] + c * ((1.0 if i == j else 0.0) - u[i] * u[j]) + s * skew[i][j]
+             for j in range(3)] + [0.0] for i in range(3)]
+    return np.array(rows + [[0.0, 0.0, 0.0, 1.0]])
 
 
 def frustum(left: float, right: float, bottom: float, top: float, near: float, far: float) -> np.ndarray:
