@@ -25,6 +25,10 @@ def _scene(rng: np.random.Generator, flat: bool, two_side: bool, cull: int | Non
     GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, [0.3, 0.5, 1.0, 0.0])
     GL.glMaterialfv(GL.GL_BACK, GL.GL_DIFFUSE, [0.1, 0.9, 0.2, 1.0])
     GL.glLightModeli(GL.GL_LIGHT_MODEL_TWO_SIDE, int(two_side))
+    GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_SPECULAR, [0.7, 0.6, 0.5, 1.0])
+    GL.glMaterialf(GL.GL_FRONT_AND_BACK, GL.GL_SHININESS, 12.0)
+    if rng.random() < 0.5:       # the secondary colour: colour sum in the rasteriser
+        GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SEPARATE_SPECULAR_COLOR)
     GL.glShadeModel(GL.GL_FLAT if flat else GL.GL_SMOOTH)
     GL.glFrontFace(GL.GL_CCW if ccw else GL.GL_CW)
     if cull is not None:
@@ -47,7 +51,7 @@ def _batch(rng: np.random.Generator, mode: str, n: int, indexed: bool) -> Vertex
     return VertexBatch(mode, positions, normals, colors, elements=elements)
 
 
-@pytest.mark.parametrize("seed", range(18))
+@pytest.mark.parametrize("seed", range(24))
 def test_indexed_path_equals_stage_by_stage_path(seed):
     rng = np.random.default_rng(seed)
     mode = MODES[seed % len(MODES)]

@@ -64,6 +64,10 @@ def _corners(batch: VertexBatch, clip: np.ndarray):
         w = used[:, 3:4]
         needs_clipping = bool((np.abs(used[:, :3]) > w).any())
     count = len(batch.positions) if elements is None else len(elements)
+    if batch.mode == "triangles" and elements is not None:
+        # Independent triangles: the corners are the element list itself (views, no copies).
+        t = count // 3
+        return elements[:3 * t].reshape(t, 3), elements[2:3 * t:3]
     triangles = assemble_triangles(batch.mode, count, needs_clipping)
     if elements is None:
         return triangles.indices, triangles.provoking_vertex
@@ -130,11 +134,20 @@ def _transform(state: GLState, batch: VertexBatch):
     return eye, clip, normals
 
 
-def _lit_vertices(state: GLState, batch: VertexBatch, eye: np.ndarray, normals):
+def _has_secondary(state: GLState) -> bool:
+    """Whether lit vertices can have a non-zero secondary colour (section 2.14.1)."""
+    return state.lighting and state.light_model.separate_specular
+
+
+def _lit_vertices(state: GLState, batch: VertexBatch, eye: np.ndarray, normals, compact: bool = False):
     """Lit colours per vertex: (N, 8) [primary RGBA, secondary RGB, 0], then the back face's 8
-    when two-sided lighting is on (N, 16); and whether it is."""
+    when two-sided lighting is on (N, 16); and whether it is. compact, when no secondary colour
+    can arise: primary RGBA only, (N, 4) or (N, 8)."""
     lit = light(state, batch, eye, normals)
     two_sided = lit.back_primary is not None
+    if compact and not _has_secondary(state):
+        parts = [lit.primary] + ([lit.back_primary] if two_sided else [])
+        return np.concatenate(parts, axis=1), two_sided
     parts = [lit.primary, lit.secondary]
     if two_sided:
         parts += [lit.back_primary, lit.back_secondary]
@@ -150,6 +163,7 @@ def screen_triangles(state: GLState, batch: VertexBatch):
         return
     eye, clip, normals = _transform(state, batch)
     corners, provoking = _corners(batch, clip)
+    provoking = np.ascontiguousarray(provoking)
 
     # Feedback reports per-vertex colours, so it takes the Gouraud path.
     if state.raster.shade_model == "phong" and state.lighting and state.render_mode == "render":
@@ -181,26 +195,20 @@ def _project(state: GLState, clip: np.ndarray):
     return window, codes
 
 
-def _add_clipped_pieces(state: GLState, clip, window, codes, per_vertex, corners, provoking, flat):
-    """Section 2.12 for the triangles that cross a clip plane: their pieces are appended as
-    new vertices (code 0) and new corners placed right after the triangle they come from (which
-    the rasteriser skips by its codes), so primitive order is kept. Returns the five arrays."""
+def _clipped_pieces(state: GLState, clip, codes, per_vertex, corners, provoking, flat):
+    """Section 2.12 for the triangles that cross a clip plane (the rasteriser skips them by their
+    codes): their pieces as (window (3P, 4), colours (3P, K), after (P,)), piece p to be drawn
+    right after triangle after[p], so primitive order is kept; None when no triangle crosses."""
     c = codes[corners]
     crossing = ((c[:, 0] | c[:, 1] | c[:, 2]) != 0) & ((c[:, 0] & c[:, 1] & c[:, 2]) == 0)
     need = np.flatnonzero(crossing)
     if len(need) == 0:
-        return window, codes, per_vertex, corners, provoking
+        return None
     values = flat_corners(per_vertex, provoking[need]) if flat else smooth_corners(per_vertex, corners[need])
     piece_clip, piece_values, source = clip_triangles(clip[corners[need]], values)
     piece_window = to_window(piece_clip, state.raster.viewport, state.raster.depth_range)
-    new = len(window) + np.arange(3 * len(piece_window), dtype=np.int64).reshape(-1, 3)
-    after = need[source] + 1          # each piece goes right after the triangle it comes from
-    return (np.concatenate([window, piece_window.reshape(-1, 4)]),
-            np.concatenate([codes, np.zeros(new.size, np.uint8)]),
-            np.concatenate([per_vertex, piece_values.reshape(new.size, -1)]),
-            np.insert(corners, after, new, axis=0),
-            # a flat piece has the provoking colours at every corner already
-            np.insert(provoking, after, new[:, 0]))
+    # a flat piece has the provoking colours at every corner already
+    return piece_window.reshape(-1, 4), piece_values.reshape(3 * len(piece_window), -1), need[source]
 
 
 def draw_triangles(state: GLState, framebuffer: Framebuffer, batch: VertexBatch) -> None:
@@ -215,15 +223,16 @@ def draw_triangles(state: GLState, framebuffer: Framebuffer, batch: VertexBatch)
     clip, per_vertex, two_sided, window, codes = _vertex_stage(state, batch)
     corners, provoking = _corners(batch, clip)
     flat = state.raster.shade_model == "flat"
-    if codes.any():
-        window, codes, per_vertex, corners, provoking = _add_clipped_pieces(
-            state, clip, window, codes, per_vertex, corners, provoking, flat)
+    pieces = _clipped_pieces(state, clip, codes, per_vertex, corners, provoking, flat) \
+        if codes.any() else None
     raster = state.raster
-    raster_indexed(window, codes, per_vertex, corners, provoking, flat, 8 if two_sided else -1,
+    face_columns = 8 if _has_secondary(state) else 4
+    raster_indexed(window, codes, per_vertex, corners, provoking, flat, face_columns if two_sided else -1,
                    raster.front_face_ccw, _CULL_MODES[raster.cull_face_mode] if raster.cull_face else 0,
                    framebuffer.color, framebuffer.depth, bool(raster.depth_test),
                    DEPTH_FUNCS.index(raster.depth_func), bool(raster.depth_mask),
-                   np.array(raster.color_mask, np.bool_), bands=raster_bands(len(corners), framebuffer))
+                   np.array(raster.color_mask, np.bool_), bands=raster_bands(len(corners), framebuffer),
+                   pieces=pieces, secondary=face_columns == 8)
 
 
 # The vertex stages run on this many vertices at a time: their temporaries (lighting's are
@@ -247,7 +256,7 @@ def _vertex_rows(batch: VertexBatch, rows: slice) -> VertexBatch:
 def _vertex_stage(state: GLState, batch: VertexBatch):
     """Transform, lighting and viewport for every vertex, VERTEX_BLOCK vertices at a time.
 
-    Returns clip (N, 4), per-vertex colours (N, 8 or 16, see _lit_vertices), whether two-sided,
+    Returns clip (N, 4), per-vertex colours (see _lit_vertices, compact), whether two-sided,
     window (N, 4) and outcodes (N,)."""
     n = len(batch.positions)
     clip = np.empty((n, 4))
@@ -258,7 +267,7 @@ def _vertex_stage(state: GLState, batch: VertexBatch):
         rows = slice(start, min(n, start + VERTEX_BLOCK))
         block = batch if n <= VERTEX_BLOCK else _vertex_rows(batch, rows)
         eye, clip[rows], normals = _transform(state, block)
-        lit, two_sided = _lit_vertices(state, block, eye, normals)
+        lit, two_sided = _lit_vertices(state, block, eye, normals, compact=True)
         if per_vertex is None:
             per_vertex = np.empty((n, lit.shape[1]))
         per_vertex[rows] = lit
