@@ -47,7 +47,9 @@ def _batch(rng: np.random.Generator, mode: str, n: int, indexed: bool) -> Vertex
     positions[:, :3] = rng.uniform(-4.0, 4.0, (n, 3))
     normals = rng.normal(size=(n, 3))
     colors = np.ones((n, 4))
-    elements = rng.integers(0, n, 2 * n).astype(np.int64) if indexed else None
+    # glDrawElements keeps GL_UNSIGNED_INT indices as they are, converts the others to int64
+    dtype = np.uint32 if rng.random() < 0.5 else np.int64
+    elements = rng.integers(0, n, 2 * n).astype(dtype) if indexed else None
     return VertexBatch(mode, positions, normals, colors, elements=elements)
 
 

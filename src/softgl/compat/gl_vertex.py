@@ -10,6 +10,7 @@ import numpy as np
 
 from ..pipeline.lighting import material_arrays
 from ..pipeline.records import PRIMITIVE_MODES, VertexBatch
+from ..pipeline.transform import homogeneous
 from . import core, errors
 from .convert import signed_to_float, unsigned_to_float, vector
 from .core import command, invalid_enum, invalid_value, lookup
@@ -308,8 +309,9 @@ class PointerSource:
         self.stride = stride
         self.normalized = normalized and np.issubdtype(dtype, np.integer)
 
-    def rows(self) -> np.ndarray:
-        """(count, size) float64, integers normalised when the array is normalised (table 2.9)."""
+    def rows(self, in_place: bool = False) -> np.ndarray:
+        """(count, size) float64, integers normalised when the array is normalised (table 2.9);
+        in_place: a float array as a view of the application's data instead (no copy)."""
         arr = np.asarray(self.data, dtype=self.dtype).ravel()
         itemsize = np.dtype(self.dtype).itemsize
         per_row = self.size if self.stride in (0, self.size * itemsize) else max(self.stride // itemsize, self.size)
@@ -317,7 +319,10 @@ class PointerSource:
         if count * per_row < arr.size and arr.size - count * per_row >= self.size:
             count += 1  # a final row need not carry the stride's padding
             arr = np.concatenate([arr, np.zeros(count * per_row - arr.size, arr.dtype)])
-        rows = arr[:count * per_row].reshape(count, per_row)[:, :self.size].astype(np.float64)
+        rows = arr[:count * per_row].reshape(count, per_row)[:, :self.size]
+        if in_place and np.issubdtype(rows.dtype, np.floating):
+            return rows
+        rows = rows.astype(np.float64)
         if self.normalized:
             info = np.iinfo(self.dtype)
             if info.min < 0:
@@ -415,7 +420,10 @@ def _array_batch(ctx, mode: str, first: int, count: int, elements: np.ndarray | 
     if not client.vertex.enabled or client.vertex.data is None:
         return None
     state = ctx.state
-    vertices = client.vertex.data.rows()
+    # Float positions and normals stay views of the application's arrays (the vertex stage
+    # converts them block by block); a display list dereferences them now (section 5.4).
+    in_place = ctx.compiling_list is None
+    vertices = client.vertex.data.rows(in_place)
     if elements is not None:
         count = int(elements.max()) + 1 if len(elements) else 0
         if len(elements) and elements.min() < 0:
@@ -423,9 +431,7 @@ def _array_batch(ctx, mode: str, first: int, count: int, elements: np.ndarray | 
     if first + count > len(vertices):
         raise invalid_value("the draw reads beyond the end of the vertex array")
     rows = slice(first, first + count)
-    positions = np.zeros((count, 4))
-    positions[:, 3] = 1.0
-    positions[:, :vertices.shape[1]] = vertices[rows]
+    positions = vertices[rows] if in_place else homogeneous(vertices[rows])
 
     def attribute(array, current, width):
         if array.enabled and array.data is not None:
@@ -437,7 +443,13 @@ def _array_batch(ctx, mode: str, first: int, count: int, elements: np.ndarray | 
             return out, True
         return np.broadcast_to(np.asarray(current, np.float64), (count, width)), False
 
-    normals, _ = attribute(client.normal, state.current_normal, 3)
+    if client.normal.enabled and client.normal.data is not None and in_place:
+        normals = client.normal.data.rows(True)
+        if first + count > len(normals):
+            raise invalid_value("the draw reads beyond the end of an attribute array")
+        normals = normals[rows]
+    else:
+        normals, _ = attribute(client.normal, state.current_normal, 3)
     colors, from_array = attribute(client.color, state.current_color, 4)
     if from_array and count:
         # After the draw the current colour is the last one read, as in Mesa; colour material
@@ -483,7 +495,11 @@ def glDrawElements(ctx, mode, count, type, indices):
         idx = np.frombuffer(indices, dtype=dtype)
     else:
         idx = np.asarray(indices, dtype=dtype).ravel()
-    idx = idx[:count].astype(np.int64)
+    idx = idx[:count]
+    if idx.dtype != np.uint32 or ctx.compiling_list is not None:
+        # GL_UNSIGNED_INT indices are used in place (a 1M-triangle mesh's are 12 MB); a display
+        # list keeps its own copy (section 5.4: arrays are dereferenced at compile time).
+        idx = idx.astype(np.int64)
     batch = _array_batch(ctx, mode, 0, 0, idx)
     if batch is not None and count:
         _draw_or_record(ctx, batch)

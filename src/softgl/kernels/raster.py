@@ -550,7 +550,7 @@ def raster_indexed(window: np.ndarray, codes: np.ndarray, colours: np.ndarray,
 
     window (N, 4) float64 [x_w, y_w, z_w, w_c]; codes (N,) uint8 (triangles touching a non-zero
     code are skipped); colours (N, K) float64 [primary RGBA, secondary RGB, unused], or with
-    secondary=False [primary RGBA] only, and the back face's from column back_offset >= 0; corners (T, 3) int64 (any strides); provoking (T,) int64
+    secondary=False [primary RGBA] only, and the back face's from column back_offset >= 0; corners (T, 3) integer (uint32 used in place); provoking (T,) int64
     (read only when flat); cull_mode CULL_*; color_buffer (H, W, 4) uint8; depth_buffer (H, W)
     uint32; depth_func DEPTH_*; color_mask (4,) write enables. bands > 1 splits the rows into
     that many bands drawn by parallel threads (identical result). pieces: clipped triangles as
@@ -572,7 +572,7 @@ def raster_indexed(window: np.ndarray, codes: np.ndarray, colours: np.ndarray,
         pieces = (np.zeros((0, 4)), np.zeros((0, colours.shape[1])), np.zeros(0, np.int64))
     piece_window, piece_colours, piece_after = pieces
     args = (np.ascontiguousarray(window, np.float64), np.ascontiguousarray(codes, np.uint8),
-            colours, np.ascontiguousarray(corners, np.int64),
+            colours, np.ascontiguousarray(corners, np.uint32),    # as glDrawElements' indices
             np.ascontiguousarray(provoking, np.int64) if flat else np.zeros(0, np.int64),
             np.ascontiguousarray(piece_window, np.float64),
             np.ascontiguousarray(piece_colours, np.float64).reshape(-1, colours.shape[1]),
@@ -595,7 +595,7 @@ def _as_indexed(window: np.ndarray, varyings: np.ndarray):
     if var.shape != (win.shape[0], 3, N_VARYINGS):
         raise ValueError(f"varyings must be ({win.shape[0]}, 3, 8), got {var.shape}")
     n = 3 * win.shape[0]
-    corners = np.arange(n, dtype=np.int64).reshape(-1, 3)
+    corners = np.arange(n, dtype=np.uint32).reshape(-1, 3)
     return win.reshape(n, 4), np.zeros(n, np.uint8), var.reshape(n, N_VARYINGS), corners
 
 

@@ -163,7 +163,7 @@ def screen_triangles(state: GLState, batch: VertexBatch):
         return
     eye, clip, normals = _transform(state, batch)
     corners, provoking = _corners(batch, clip)
-    provoking = np.ascontiguousarray(provoking)
+    corners, provoking = corners.astype(np.int64, copy=False), provoking.astype(np.int64)
 
     # Feedback reports per-vertex colours, so it takes the Gouraud path.
     if state.raster.shade_model == "phong" and state.lighting and state.render_mode == "render":
@@ -237,7 +237,7 @@ def draw_triangles(state: GLState, framebuffer: Framebuffer, batch: VertexBatch)
 
 # The vertex stages run on this many vertices at a time: their temporaries (lighting's are
 # about 300 bytes a vertex) then stay small whatever the draw's size.
-VERTEX_BLOCK = 1 << 16
+VERTEX_BLOCK = 1 << 15
 
 
 def _vertex_rows(batch: VertexBatch, rows: slice) -> VertexBatch:

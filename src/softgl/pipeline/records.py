@@ -22,11 +22,14 @@ class MaterialArrays(NamedTuple):
 class VertexBatch(NamedTuple):
     """The vertices of one draw (a glBegin/glEnd pair or a glDrawArrays/Elements call), in order.
 
-    positions (N, 4) object coordinates; normals (N, 3) object coordinates; colors (N, 4) the
+    positions (N, 4) float64 object coordinates, or for vertex arrays of floats a view of the
+    application's (N, 2..4) array (pipeline.transform.homogeneous converts it); normals (N, 3)
+    object coordinates (likewise float64 or the application's float array); colors (N, 4) the
     current colour of each vertex (unclamped); materials: per-vertex (front, back) MaterialArrays
     when glMaterial was called between glBegin and glEnd, else None (the context's materials apply);
-    elements (M,) int64: the primitive's vertex sequence as indices into the arrays (glDrawElements:
-    each distinct vertex is transformed and lit once), or None for the arrays in order;
+    elements (M,) int64 (or the application's uint32 indices): the primitive's vertex sequence as
+    indices into the arrays (glDrawElements: each distinct vertex is transformed and lit once), or
+    None for the arrays in order;
     edge_flags (N,) bool: glEdgeFlag per vertex (section 2.6.2), or None when all are True.
     """
     mode: str

@@ -4,9 +4,21 @@ from __future__ import annotations
 import numpy as np
 
 
+def homogeneous(positions: np.ndarray) -> np.ndarray:
+    """(N, k) object coordinates, k = 2..4, any float dtype -> (N, 4) float64 with the missing
+    z = 0 and w = 1 (section 2.7); (N, 4) float64 is returned as it is."""
+    if positions.ndim == 2 and positions.shape[1] == 4 and positions.dtype == np.float64:
+        return positions
+    out = np.zeros((len(positions), 4))
+    out[:, 3] = 1.0
+    out[:, :positions.shape[1]] = positions
+    return out
+
+
 def eye_from_object(positions: np.ndarray, modelview: np.ndarray) -> np.ndarray:
-    """positions (N, 4) object coordinates -> (N, 4) eye coordinates (column-vector convention)."""
-    return positions @ modelview.T
+    """positions (N, 2..4) object coordinates (see homogeneous) -> (N, 4) eye coordinates
+    (column-vector convention)."""
+    return homogeneous(positions) @ modelview.T
 
 
 def clip_from_eye(eye: np.ndarray, projection: np.ndarray) -> np.ndarray:
