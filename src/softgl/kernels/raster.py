@@ -286,6 +286,20 @@ def _floor_div(n: int, d: int, inv_d: float) -> int:
     return q
 
 
+@numba.njit(cache=True, inline="always")
+def _edge_span(lo: int, hi: int, dy: int, m: int, d: int, inv_d: float):
+    """The columns lo..hi narrowed to where one edge's E + bias = m - 256 dy px is > 0 on this
+    row: an upper bound from an edge with dy > 0, a lower one from dy < 0, all or nothing for
+    dy == 0 (d = 256 |dy|, inv_d = 1 / d)."""
+    if dy > 0:
+        hi = min(hi, _floor_div(m - 1, d, inv_d))
+    elif dy < 0:
+        lo = max(lo, _floor_div(-m, d, inv_d) + 1)
+    elif m <= 0:
+        hi = -1
+    return lo, hi
+
+
 @numba.njit("UniTuple(int64, 2)(int64[:,::1], int64, int64)", cache=True)
 def row_span(isetup: np.ndarray, t: int, py: int):
     """(first, last) column of triangle t's samples on row py (last < first: none), by the
@@ -302,12 +316,7 @@ def row_span(isetup: np.ndarray, t: int, py: int):
         dy = isetup[t, I_AY + 2 * nxt] - oy
         m = dx * (y_fix - oy) + dy * ox + isetup[t, I_BIAS0 + k]
         d = abs(dy) << FIXED_ORDER
-        if dy > 0:
-            hi = min(hi, _floor_div(m - 1, d, 1.0 / d))
-        elif dy < 0:
-            lo = max(lo, _floor_div(-m, d, 1.0 / d) + 1)
-        elif m <= 0:
-            hi = -1
+        lo, hi = _edge_span(lo, hi, dy, m, d, 1.0 / d if d != 0 else 0.0)
     return lo, hi
 
 
@@ -379,102 +388,6 @@ def _shade_span(depth_buffer, color32, py, lo, hi, ry, planes, vertex_colours, d
         drow[px] = np.uint32(zi) if (passed and write_depth) else np.uint32(stored)
 
 
-@numba.njit(cache=True, error_model="numpy", inline="always")
-def _draw_triangle(window, colours, a, b, c, va, vb, vc, secondary, back_offset, front_ccw, cull_mode,
-                   color32, depth_buffer, depth_func, write_depth, color_bits, row0, row1):
-    """One triangle with corners a, b, c (rows of window) and corner colours va, vb, vc (rows
-    of colours) into rows [row0, row1): facing, culling, set-up, spans (see raster_rows)."""
-    height = color32.shape[0]
-    width = color32.shape[1]
-    x0f, y0f, z0, q0 = window[a, 0], window[a, 1], window[a, 2], window[a, 3]
-    x1f, y1f, z1, q1 = window[b, 0], window[b, 1], window[b, 2], window[b, 3]
-    x2f, y2f, z2, q2 = window[c, 0], window[c, 1], window[c, 2], window[c, 3]
-    if not (max(y0f, max(y1f, y2f)) >= row0 - 1.0 and min(y0f, min(y1f, y2f)) <= row1 + 1.0):
-        return     # outside the band (snapping moves a vertex by less than a pixel)
-    # Facing (section 3.5.1) from the float32 window-space area, as Mesa.
-    area = ((np.float32(x1f) - np.float32(x0f)) * (np.float32(y2f) - np.float32(y0f))
-            - (np.float32(x2f) - np.float32(x0f)) * (np.float32(y1f) - np.float32(y0f)))
-    if not front_ccw:
-        area = -area
-    if cull_mode == CULL_BOTH or (cull_mode == CULL_FRONT and not (area < 0)) \
-            or (cull_mode == CULL_BACK and not (area > 0)):
-        return
-    ints, floats = setup_one(x0f, y0f, z0, q0, x1f, y1f, z1, q1, x2f, y2f, z2, q2,
-                             width, height)
-    py_lo = max(ints[I_PY0], row0)
-    py_hi = min(ints[I_PY1], row1 - 1)
-    if py_lo > py_hi:
-        return
-    px_lo, px_hi = ints[I_PX0], ints[I_PX1]
-    ax, ay, bx, by, cx, cy = ints[I_AX], ints[I_AY], ints[I_BX], ints[I_BY], ints[I_CX], ints[I_CY]
-    fx0, fy0 = floats[F_X0], floats[F_Y0]
-    l1dx, l1dy, l2dx, l2dy = floats[F_L1DX], floats[F_L1DY], floats[F_L2DX], floats[F_L2DY]
-    iw0, iw1, iw2 = floats[F_IW0], floats[F_IW1], floats[F_IW2]
-    # Two-sided lighting: a triangle showing its back takes the back colours.
-    base = back_offset if (back_offset >= 0 and not (area >= 0)) else 0
-    r0, g0, b0, a0 = colours[va, base], colours[va, base + 1], colours[va, base + 2], colours[va, base + 3]
-    r1, g1, b1, a1 = colours[vb, base], colours[vb, base + 1], colours[vb, base + 2], colours[vb, base + 3]
-    r2, g2, b2, a2 = colours[vc, base], colours[vc, base + 1], colours[vc, base + 2], colours[vc, base + 3]
-    if secondary:
-        # Colour sum (GL 2.1 section 3.9) per vertex; interpolation is linear in it.
-        r0 += colours[va, base + 4]
-        r1 += colours[vb, base + 4]
-        r2 += colours[vc, base + 4]
-        g0 += colours[va, base + 5]
-        g1 += colours[vb, base + 5]
-        g2 += colours[vc, base + 5]
-        b0 += colours[va, base + 6]
-        b1 += colours[vb, base + 6]
-        b2 += colours[vc, base + 6]
-    planes = (fx0, l1dx, l1dy, l2dx, l2dy, z0, z1, z2, iw0, iw1, iw2)
-    vertex_colours = (r0, r1, r2, g0, g1, g2, b0, b1, b2, a0, a1, a2)
-    # Per edge, E(px) + bias = m - 256 dy px on the current row, with
-    # m = dx (Y - oy) + dy ox + bias growing by 256 dx per row (exact ints).  The row's
-    # span is where all three are > 0: an upper bound on px from edges with dy > 0, a
-    # lower bound from dy < 0, all-or-nothing for dy == 0.
-    e0dx, e0dy = bx - ax, by - ay
-    e1dx, e1dy = cx - bx, cy - by
-    e2dx, e2dy = ax - cx, ay - cy
-    y_fix = py_lo << FIXED_ORDER
-    m0 = e0dx * (y_fix - ay) + e0dy * ax + ints[I_BIAS0]
-    m1 = e1dx * (y_fix - by) + e1dy * bx + ints[I_BIAS1]
-    m2 = e2dx * (y_fix - cy) + e2dy * cx + ints[I_BIAS2]
-    d0 = abs(e0dy) << FIXED_ORDER
-    d1 = abs(e1dy) << FIXED_ORDER
-    d2 = abs(e2dy) << FIXED_ORDER
-    inv_d0 = 1.0 / d0 if d0 != 0 else 0.0
-    inv_d1 = 1.0 / d1 if d1 != 0 else 0.0
-    inv_d2 = 1.0 / d2 if d2 != 0 else 0.0
-    for py in range(py_lo, py_hi + 1):
-        lo = px_lo
-        hi = px_hi
-        if e0dy > 0:
-            hi = min(hi, _floor_div(m0 - 1, d0, inv_d0))
-        elif e0dy < 0:
-            lo = max(lo, _floor_div(-m0, d0, inv_d0) + 1)
-        elif m0 <= 0:
-            hi = -1
-        if e1dy > 0:
-            hi = min(hi, _floor_div(m1 - 1, d1, inv_d1))
-        elif e1dy < 0:
-            lo = max(lo, _floor_div(-m1, d1, inv_d1) + 1)
-        elif m1 <= 0:
-            hi = -1
-        if e2dy > 0:
-            hi = min(hi, _floor_div(m2 - 1, d2, inv_d2))
-        elif e2dy < 0:
-            lo = max(lo, _floor_div(-m2, d2, inv_d2) + 1)
-        elif m2 <= 0:
-            hi = -1
-        m0 += e0dx << FIXED_ORDER
-        m1 += e1dx << FIXED_ORDER
-        m2 += e2dx << FIXED_ORDER
-        if lo > hi:
-            continue
-        _shade_span(depth_buffer, color32, py, lo, hi, (py + 0.5) - fy0, planes,
-                    vertex_colours, depth_func, write_depth, color_bits)
-
-
 @numba.njit(cache=True, error_model="numpy")
 def raster_rows(window, codes, colours, corners, provoking, piece_window, piece_colours,
                 piece_after, flat, secondary, back_offset, front_ccw, cull_mode, color32,
@@ -485,8 +398,7 @@ def raster_rows(window, codes, colours, corners, provoking, piece_window, piece_
     triangle with a non-zero code at any corner is skipped: it is outside, or clipped into
     pieces); colours (N, K) float64 per vertex (primary RGBA, secondary RGB, unused; the back
     face's from column back_offset, or back_offset -1; secondary False: primary RGBA only);
-    corners (T, 3) and provoking (T,)
-    vertex indices; piece_window (3P, 4), piece_colours (3P, K): the clipped pieces' corners,
+    corners (T, 3) and provoking (T,) vertex indices; piece_window (3P, 4), piece_colours (3P, K): the clipped pieces' corners,
     piece p drawn right after triangle piece_after[p] (non-decreasing); flat: every corner takes
     the provoking vertex's colours (a piece's corners already carry them); front_ccw, cull_mode
     (CULL_*): glFrontFace and glCullFace; color32 (H, W) uint32 view of the RGBA8 buffer;
@@ -494,27 +406,98 @@ def raster_rows(window, codes, colours, corners, provoking, piece_window, piece_
     off); write_depth 0/1; color_bits the uint32 mask of the colour bytes written.
     Disjoint row ranges touch disjoint pixels, so bands may run concurrently.
     """
+    height = color32.shape[0]
+    width = color32.shape[1]
+    n_triangles = corners.shape[0]
     n_pieces = piece_after.shape[0]
+    t = 0
     p = 0
-    for t in range(corners.shape[0]):
-        a = corners[t, 0]
-        b = corners[t, 1]
-        c = corners[t, 2]
-        if not (codes[a] | codes[b] | codes[c]):
-            if flat:
-                _draw_triangle(window, colours, a, b, c, provoking[t], provoking[t], provoking[t],
-                               secondary, back_offset, front_ccw, cull_mode, color32, depth_buffer,
-                               depth_func, write_depth, color_bits, row0, row1)
-            else:
-                _draw_triangle(window, colours, a, b, c, a, b, c, secondary, back_offset, front_ccw,
-                               cull_mode, color32, depth_buffer, depth_func, write_depth,
-                               color_bits, row0, row1)
-        while p < n_pieces and piece_after[p] == t:
-            k = 3 * p
-            _draw_triangle(piece_window, piece_colours, k, k + 1, k + 2, k, k + 1, k + 2,
-                           secondary, back_offset, front_ccw, cull_mode, color32, depth_buffer, depth_func,
-                           write_depth, color_bits, row0, row1)
+    for _ in range(n_triangles + n_pieces):
+        # The next triangle in primitive order: a piece of triangle t - 1, or triangle t.
+        if p < n_pieces and (piece_after[p] < t or t == n_triangles):
+            vertices, vertex_rgba = piece_window, piece_colours
+            a, b, c = np.int64(3 * p), np.int64(3 * p + 1), np.int64(3 * p + 2)
+            va, vb, vc = a, b, c            # a piece's corners carry their own colours
             p += 1
+        else:
+            vertices, vertex_rgba = window, colours
+            a, b, c = np.int64(corners[t, 0]), np.int64(corners[t, 1]), np.int64(corners[t, 2])
+            va, vb, vc = a, b, c
+            if flat:
+                va = vb = vc = provoking[t]
+            t += 1
+            if codes[a] | codes[b] | codes[c]:
+                continue
+        x0f, y0f, z0, q0 = vertices[a, 0], vertices[a, 1], vertices[a, 2], vertices[a, 3]
+        x1f, y1f, z1, q1 = vertices[b, 0], vertices[b, 1], vertices[b, 2], vertices[b, 3]
+        x2f, y2f, z2, q2 = vertices[c, 0], vertices[c, 1], vertices[c, 2], vertices[c, 3]
+        if not (max(y0f, max(y1f, y2f)) >= row0 - 1.0 and min(y0f, min(y1f, y2f)) <= row1 + 1.0):
+            continue     # outside the band (snapping moves a vertex by less than a pixel)
+        # Facing (section 3.5.1) from the float32 window-space area, as Mesa.
+        area = ((np.float32(x1f) - np.float32(x0f)) * (np.float32(y2f) - np.float32(y0f))
+                - (np.float32(x2f) - np.float32(x0f)) * (np.float32(y1f) - np.float32(y0f)))
+        if not front_ccw:
+            area = -area
+        if cull_mode == CULL_BOTH or (cull_mode == CULL_FRONT and not (area < 0)) \
+                or (cull_mode == CULL_BACK and not (area > 0)):
+            continue
+        ints, floats = setup_one(x0f, y0f, z0, q0, x1f, y1f, z1, q1, x2f, y2f, z2, q2,
+                                 width, height)
+        py_lo = max(ints[I_PY0], row0)
+        py_hi = min(ints[I_PY1], row1 - 1)
+        if py_lo > py_hi:
+            continue
+        px_lo, px_hi = ints[I_PX0], ints[I_PX1]
+        ax, ay, bx, by, cx, cy = ints[I_AX], ints[I_AY], ints[I_BX], ints[I_BY], ints[I_CX], ints[I_CY]
+        fx0, fy0 = floats[F_X0], floats[F_Y0]
+        l1dx, l1dy, l2dx, l2dy = floats[F_L1DX], floats[F_L1DY], floats[F_L2DX], floats[F_L2DY]
+        iw0, iw1, iw2 = floats[F_IW0], floats[F_IW1], floats[F_IW2]
+        # Two-sided lighting: a triangle showing its back takes the back colours.
+        base = back_offset if (back_offset >= 0 and not (area >= 0)) else 0
+        r0, g0, b0, a0 = vertex_rgba[va, base], vertex_rgba[va, base + 1], vertex_rgba[va, base + 2], vertex_rgba[va, base + 3]
+        r1, g1, b1, a1 = vertex_rgba[vb, base], vertex_rgba[vb, base + 1], vertex_rgba[vb, base + 2], vertex_rgba[vb, base + 3]
+        r2, g2, b2, a2 = vertex_rgba[vc, base], vertex_rgba[vc, base + 1], vertex_rgba[vc, base + 2], vertex_rgba[vc, base + 3]
+        if secondary:
+            # Colour sum (GL 2.1 section 3.9) per vertex; interpolation is linear in it.
+            r0 += vertex_rgba[va, base + 4]
+            r1 += vertex_rgba[vb, base + 4]
+            r2 += vertex_rgba[vc, base + 4]
+            g0 += vertex_rgba[va, base + 5]
+            g1 += vertex_rgba[vb, base + 5]
+            g2 += vertex_rgba[vc, base + 5]
+            b0 += vertex_rgba[va, base + 6]
+            b1 += vertex_rgba[vb, base + 6]
+            b2 += vertex_rgba[vc, base + 6]
+        planes = (fx0, l1dx, l1dy, l2dx, l2dy, z0, z1, z2, iw0, iw1, iw2)
+        vertex_colours = (r0, r1, r2, g0, g1, g2, b0, b1, b2, a0, a1, a2)
+        # Per edge, E(px) + bias = m - 256 dy px on the current row, with
+        # m = dx (Y - oy) + dy ox + bias growing by 256 dx per row (exact ints).  The row's
+        # span is where all three are > 0: an upper bound on px from edges with dy > 0, a
+        # lower bound from dy < 0, all-or-nothing for dy == 0.
+        e0dx, e0dy = bx - ax, by - ay
+        e1dx, e1dy = cx - bx, cy - by
+        e2dx, e2dy = ax - cx, ay - cy
+        y_fix = py_lo << FIXED_ORDER
+        m0 = e0dx * (y_fix - ay) + e0dy * ax + ints[I_BIAS0]
+        m1 = e1dx * (y_fix - by) + e1dy * bx + ints[I_BIAS1]
+        m2 = e2dx * (y_fix - cy) + e2dy * cx + ints[I_BIAS2]
+        d0 = abs(e0dy) << FIXED_ORDER
+        d1 = abs(e1dy) << FIXED_ORDER
+        d2 = abs(e2dy) << FIXED_ORDER
+        inv_d0 = 1.0 / d0 if d0 != 0 else 0.0
+        inv_d1 = 1.0 / d1 if d1 != 0 else 0.0
+        inv_d2 = 1.0 / d2 if d2 != 0 else 0.0
+        for py in range(py_lo, py_hi + 1):
+            lo, hi = _edge_span(px_lo, px_hi, e0dy, m0, d0, inv_d0)
+            lo, hi = _edge_span(lo, hi, e1dy, m1, d1, inv_d1)
+            lo, hi = _edge_span(lo, hi, e2dy, m2, d2, inv_d2)
+            m0 += e0dx << FIXED_ORDER
+            m1 += e1dx << FIXED_ORDER
+            m2 += e2dx << FIXED_ORDER
+            if lo > hi:
+                continue
+            _shade_span(depth_buffer, color32, py, lo, hi, (py + 0.5) - fy0, planes,
+                        vertex_colours, depth_func, write_depth, color_bits)
 
 
 @numba.njit(cache=True, parallel=True, error_model="numpy")
