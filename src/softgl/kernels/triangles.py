@@ -1,4 +1,6 @@
-"""From lit vertices to screen triangles in one pass (numba): the fast path of the pipeline's
+"""Per-vertex viewport transform and outcodes (project_vertices, used by every triangle draw),
+and, for the routes that need explicit screen triangles (feedback, per-pixel Phong), lit
+vertices to screen triangles in one pass (gather_triangles): the fast path of the pipeline's
 clipping, viewport, facing, culling and corner-gathering stages for triangles that need no
 clipping, which is nearly all of them.
 

@@ -6,6 +6,13 @@
 Each stage is a function over whole arrays (see the modules named below); this module only
 connects them. Per-pixel Phong shading moves lighting after rasterisation: the vertices then
 carry eye position, normal and colour instead of lit colours.
+
+Two routes lead from the vertex stages to pixels. Filled Gouraud / flat triangles
+(draw_triangles) go straight from the lit vertices to the indexed rasteriser, which performs
+facing, culling and the corner-colour choice per triangle itself; only triangles that cross a
+clip plane are clipped here first. Feedback and per-pixel Phong take screen_triangles, which
+builds each triangle's window coordinates and attributes explicitly (ScreenTriangles /
+PhongTriangles); tests/pipeline/test_draw.py checks both routes give the same pixels.
 """
 from __future__ import annotations
 
