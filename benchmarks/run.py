@@ -271,7 +271,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="fewer repeats (about a minute)")
     ap.add_argument("--tiny", action="store_true", help="1 repeat of tiny scenes (the smoke test)")
-    ap.add_argument("--profile", action="store_true", help="also run benchmarks/stage_profile.py --cprofile")
+    ap.add_argument("--profile", action="store_true", help="also run benchmarks/stage_profile.py --cprofile --pyinstrument")
     ap.add_argument("--out", type=Path, default=LATEST, help="where to write the Markdown table")
     ap.add_argument("--no-single-thread", action="store_true", help="skip the LP_NUM_THREADS=1 Mesa")
     args = ap.parse_args(argv)
@@ -397,7 +397,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     args.out.write_text(text)
     print(f"wrote {args.out}")
     if args.profile:
-        subprocess.run([sys.executable, str(REPO / "benchmarks" / "stage_profile.py"), "--cprofile"], check=False)
+        subprocess.run([sys.executable, str(REPO / "benchmarks" / "stage_profile.py"), "--cprofile", "--pyinstrument"],
+                       check=False)
     return 0
 
 

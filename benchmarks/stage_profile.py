@@ -12,6 +12,8 @@ PyOpenGL-style entry points, argument conversion, matrix calls).
     .venv/bin/python benchmarks/stage_profile.py              # stage table, 6k and 57k
     .venv/bin/python benchmarks/stage_profile.py --cprofile   # + cProfile top functions,
                                                               #   written to benchmarks/profile_*.txt
+    .venv/bin/python benchmarks/stage_profile.py --pyinstrument  # + pyinstrument call trees,
+                                                              #   benchmarks/pyinstrument_*.txt
 """
 from __future__ import annotations
 
@@ -156,10 +158,31 @@ def cprofile(case: Case, frames: int, out: Path, top: int = 30) -> str:
     return buf.getvalue()
 
 
+def pyinstrument_tree(case: Case, frames: int, out: Path) -> str:
+    """pyinstrument's call tree (a sampling profiler: time spent inside numba kernels shows on
+    the Python frame that called them) over ``frames`` frames of ``case``, written to ``out``."""
+    from pyinstrument import Profiler
+
+    from benchmarks.softgl_side import SoftglEngine
+
+    e = SoftglEngine()
+    if e.prepare(case.to_json()) is not None:
+        return ""
+    e.frames(2)
+    prof = Profiler(interval=0.0002)
+    prof.start()
+    e.frames(frames)
+    prof.stop()
+    text = f"# {case.label()}: {frames} frames\n" + prof.output_text(unicode=False, color=False)
+    out.write_text(text)
+    return text
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description="softgl per-stage frame time")
     ap.add_argument("--frames", type=int, default=7)
     ap.add_argument("--cprofile", action="store_true")
+    ap.add_argument("--pyinstrument", action="store_true")
     ap.add_argument("--phong", action="store_true", help="profile the per-pixel Phong cases too")
     args = ap.parse_args(argv)
     from dataclasses import replace
@@ -174,6 +197,12 @@ def main(argv: list[str] | None = None) -> int:
             tag = f"{c.triangles // 1000}k_{c.mode}_{c.shading}"
             path = REPO / "benchmarks" / f"profile_{tag}.txt"
             cprofile(c, args.frames, path)
+            print(f"wrote {path}")
+    if args.pyinstrument:
+        for c in cases:
+            tag = f"{c.triangles // 1000}k_{c.mode}_{c.shading}"
+            path = REPO / "benchmarks" / f"pyinstrument_{tag}.txt"
+            pyinstrument_tree(c, args.frames, path)
             print(f"wrote {path}")
     return 0
 

@@ -160,3 +160,14 @@ def test_phong_not_implemented_is_reported_not_raised(monkeypatch):
     row = run.Row("phong", case, times)
     assert run._cell(row, "softgl") == "n/a (not implemented)"
     assert row.ratio("softgl", "mesa") is None
+
+
+def test_pyinstrument_profile_names_the_pipeline(tmp_path):
+    """``stage_profile.py --pyinstrument`` (used to decide what to optimise): the call tree of a
+    tiny frame reaches the pipeline's triangle route and its raster kernel call."""
+    from benchmarks.stage_profile import pyinstrument_tree
+
+    out = tmp_path / "tree.txt"
+    text = pyinstrument_tree(scenes.Case(3, 64, 48), 40, out)
+    assert out.read_text() == text
+    assert "draw_triangles" in text and "raster_indexed" in text

@@ -497,9 +497,10 @@ def glDrawElements(ctx, mode, count, type, indices):
         idx = np.asarray(indices, dtype=dtype).ravel()
     idx = idx[:count]
     if idx.dtype != np.uint32 or ctx.compiling_list is not None:
-        # GL_UNSIGNED_INT indices are used in place (a 1M-triangle mesh's are 12 MB); a display
-        # list keeps its own copy (section 5.4: arrays are dereferenced at compile time).
-        idx = idx.astype(np.int64)
+        # The pipeline indexes with uint32 (the rasteriser's corner type): GL_UNSIGNED_INT
+        # indices are used in place (a 1M-triangle mesh's are 12 MB), the others widened; a
+        # display list keeps its own copy (section 5.4: arrays are dereferenced at compile time).
+        idx = idx.astype(np.uint32)
     batch = _array_batch(ctx, mode, 0, 0, idx)
     if batch is not None and count:
         _draw_or_record(ctx, batch)

@@ -27,9 +27,9 @@ class VertexBatch(NamedTuple):
     object coordinates (likewise float64 or the application's float array); colors (N, 4) the
     current colour of each vertex (unclamped); materials: per-vertex (front, back) MaterialArrays
     when glMaterial was called between glBegin and glEnd, else None (the context's materials apply);
-    elements (M,) int64 (or the application's uint32 indices): the primitive's vertex sequence as
-    indices into the arrays (glDrawElements: each distinct vertex is transformed and lit once), or
-    None for the arrays in order;
+    elements (M,) uint32 (for GL_UNSIGNED_INT, the application's own array): the primitive's
+    vertex sequence as indices into the arrays (glDrawElements: each distinct vertex is
+    transformed and lit once), or None for the arrays in order;
     edge_flags (N,) bool: glEdgeFlag per vertex (section 2.6.2), or None when all are True.
     """
     mode: str
