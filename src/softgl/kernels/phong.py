@@ -35,7 +35,7 @@ N_MATERIAL = 17
 N_PHONG_VARYINGS = 10
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")   # a call per fragment would refcount 6 arrays
 def light_fragment(px, py, pz, nx, ny, nz, color, face, lights, materials, tracked, model, out):
     """Light one fragment: position p and unit normal n in eye coordinates, `color` (4,) the
     interpolated colour, `face` 0 front / 1 back. Writes primary RGB+A and secondary RGB into
