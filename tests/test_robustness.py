@@ -88,3 +88,30 @@ def test_random_degenerate_calls_never_break_softgl(seed, monkeypatch):
     with softgl.Context(64, 48) as fresh:
         clean_frame()
         assert np.array_equal(after, fresh.image())
+
+
+@pytest.mark.parametrize("shade_model", [GL.GL_SMOOTH, GL.GL_FLAT, GL.GL_PHONG_SOFTGL])
+@pytest.mark.parametrize("position", [(0.0, 0.0, 5.0, 1.0), (0.0, 0.0, 1.0, 0.0), (0.0, 0.0, 0.0, 1.0),
+                                      (math.nan, 0.0, 1.0, 1.0), (math.inf, 1.0, 0.0, 0.0)])
+def test_zero_attenuation_and_degenerate_lights_render(shade_model, position):
+    # k_c = k_l = k_q = 0 is legal (the attenuation is then infinite); a light at the surface,
+    # NaN or infinite positions too. Every shading model renders the frame: no exception, no
+    # warning, no GL error.
+    images = []
+    for model in (shade_model,):
+        with softgl.Context(32, 32) as ctx:
+            GL.glEnable(GL.GL_LIGHTING)
+            GL.glEnable(GL.GL_LIGHT0)
+            GL.glEnable(GL.GL_DEPTH_TEST)
+            GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, position)
+            GL.glLightf(GL.GL_LIGHT0, GL.GL_CONSTANT_ATTENUATION, 0.0)
+            GL.glShadeModel(model)
+            GL.glMatrixMode(GL.GL_PROJECTION)
+            GL.glOrtho(-2, 2, -2, 2, -10, 10)
+            GL.glMatrixMode(GL.GL_MODELVIEW)
+            with warnings.catch_warnings():
+                warnings.simplefilter("error", RuntimeWarning)
+                glutSolidSphere(1.0, 16, 16)
+            assert GL.glGetError() == GL.GL_NO_ERROR
+            images.append(ctx.image())
+    assert images[0].shape == (32, 32, 3)

@@ -61,11 +61,14 @@ def _set_light(ctx, light, pname, values: np.ndarray, scalar_only: bool) -> None
     name = LIGHT_VECTOR_PARAMS[pname]
     modelview = ctx.state.modelview.top
     if name == "position":
-        # Section 2.14.1: the position is transformed by the modelview matrix when specified.
-        target.position = modelview @ values[:4]
+        # Section 2.14.1: the position is transformed by the modelview matrix when specified
+        # (inf / NaN are legal and propagate, silently).
+        with np.errstate(all="ignore"):
+            target.position = modelview @ values[:4]
     elif name == "spot_direction":
         # ... and the spot direction by its upper-left 3x3.
-        target.spot_direction = modelview[:3, :3] @ values[:3]
+        with np.errstate(all="ignore"):
+            target.spot_direction = modelview[:3, :3] @ values[:3]
     else:
         setattr(target, name, values[:4].copy())
 

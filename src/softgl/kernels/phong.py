@@ -9,7 +9,8 @@ colour material from the interpolated colour, two-sided lighting (facing from th
 
 Packed inputs (built by pipeline/shading.py):
   lights (L, 25) float64, enabled lights only:
-    [0:4] ambient [4:8] diffuse [8:12] specular [12:16] eye position [16:19] unit spot direction
+    [0:4] ambient [4:8] diffuse [8:12] specular [12:16] eye position (x/w, y/w, z/w, 1) of a
+    positional light, or unit direction and 0 of a directional one [16:19] unit spot direction
     [19] spot exponent [20] cos(spot cutoff) [21] is spot (1/0) [22:25] k_c, k_l, k_q
   materials (2, 17) float64, front then back: [0:4] ambient [4:8] diffuse [8:12] specular
     [12:16] emission [16] shininess
@@ -35,7 +36,9 @@ N_MATERIAL = 17
 N_PHONG_VARYINGS = 10
 
 
-@numba.njit(cache=True, inline="always")   # a call per fragment would refcount 6 arrays
+# A call per fragment would refcount six arrays: inlined. IEEE arithmetic (error_model numpy):
+# legal GL input such as all-zero attenuation gives inf, clamped, not an exception.
+@numba.njit(cache=True, inline="always", error_model="numpy")
 def light_fragment(px, py, pz, nx, ny, nz, color, face, lights, materials, tracked, model, out):
     """Light one fragment: position p and unit normal n in eye coordinates, `color` (4,) the
     interpolated colour, `face` 0 front / 1 back. Writes primary RGB+A and secondary RGB into
@@ -70,18 +73,19 @@ def light_fragment(px, py, pz, nx, ny, nz, color, face, lights, materials, track
     for i in range(lights.shape[0]):
         lt = lights[i]
         if lt[15] != 0.0:
-            lx = lt[12] / lt[15] - px
-            ly = lt[13] / lt[15] - py
-            lz = lt[14] / lt[15] - pz
+            # VP_pli, normalised as pipeline/lighting.py does (times the inverse length).
+            lx = lt[12] - px
+            ly = lt[13] - py
+            lz = lt[14] - pz
             d = math.sqrt(lx * lx + ly * ly + lz * lz)
-            if d > 0.0:
-                lx, ly, lz = lx / d, ly / d, lz / d
-            att = 1.0 / (lt[22] + lt[23] * d + lt[24] * d * d)
+            inv_d = 1.0 / d if d > 0.0 else 0.0
+            lx, ly, lz = lx * inv_d, ly * inv_d, lz * inv_d
+            if lt[23] == 0.0 and lt[24] == 0.0:
+                att = 1.0 / lt[22]
+            else:
+                att = 1.0 / (lt[22] + lt[23] * d + lt[24] * d * d)
         else:
-            lx, ly, lz = lt[12], lt[13], lt[14]
-            d = math.sqrt(lx * lx + ly * ly + lz * lz)
-            if d > 0.0:
-                lx, ly, lz = lx / d, ly / d, lz / d
+            lx, ly, lz = lt[12], lt[13], lt[14]      # already a unit vector
             att = 1.0
         spot = 1.0
         if lt[21] != 0.0:
@@ -106,7 +110,8 @@ def light_fragment(px, py, pz, nx, ny, nz, color, face, lights, materials, track
             else:
                 hx, hy, hz = lx + ex, ly + ey, lz + ez
                 h = math.sqrt(hx * hx + hy * hy + hz * hz)
-                cos_s = (nx * hx + ny * hy + nz * hz) / h if h > 0.0 else 0.0
+                inv_h = 1.0 / h if h > 0.0 else 0.0
+                cos_s = nx * (hx * inv_h) + ny * (hy * inv_h) + nz * (hz * inv_h)
             power = max(cos_s, 0.0) ** shininess
             sr += factor * power * spe_r * lt[8]
             sg += factor * power * spe_g * lt[9]
@@ -134,7 +139,7 @@ def _clamp(c):
     return min(c, 1.0)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def raster_phong_rows(window, varyings, front, isetup, fsetup, color_buffer, depth_buffer,
                       depth_test, depth_func, depth_mask, color_mask,
                       lights, materials, tracked, model, row0, row1):
@@ -209,7 +214,7 @@ def _setup_parallel(window, width, height, isetup, fsetup):
         setup_triangles(window, width, height, isetup, fsetup, k * chunk, min(n_tri, (k + 1) * chunk))
 
 
-@numba.njit(cache=True, parallel=True)
+@numba.njit(cache=True, parallel=True, error_model="numpy")
 def _raster_phong_banded(window, varyings, front, isetup, fsetup, color_buffer, depth_buffer,
                          depth_test, depth_func, depth_mask, color_mask, lights, materials,
                          tracked, model, bounds):

@@ -17,6 +17,17 @@ from ..state.material import ColorMaterial, Material
 _TRACKABLE = ("ambient", "diffuse", "specular", "emission")
 
 
+def _light_vector(position: np.ndarray) -> list[float]:
+    """The light's [12:16] slots: (x/w, y/w, z/w, 1) for a positional light, the unit direction
+    and 0 for a directional one, computed once per draw as pipeline/lighting.py does per vertex."""
+    x, y, z, w = (float(v) for v in position)
+    if w != 0.0:
+        return [x / w, y / w, z / w, 1.0]
+    length = float(np.sqrt(x * x + y * y + z * z))
+    inv = 1.0 / length if length > 0.0 else 0.0
+    return [x * inv, y * inv, z * inv, 0.0]
+
+
 def pack_lights(lights: list[Light]) -> np.ndarray:
     """Enabled lights as (L, 25) rows (layout in kernels/phong.py)."""
     rows = []
@@ -24,7 +35,7 @@ def pack_lights(lights: list[Light]) -> np.ndarray:
         if not light.enabled:
             continue
         rows.append(np.concatenate([
-            light.ambient, light.diffuse, light.specular, light.position,
+            light.ambient, light.diffuse, light.specular, _light_vector(light.position),
             light.unit_spot_direction,
             [light.spot_exponent, light.cos_spot_cutoff, 1.0 if light.is_spot else 0.0,
              light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation]]))
