@@ -433,23 +433,19 @@ def _array_batch(ctx, mode: str, first: int, count: int, elements: np.ndarray | 
     rows = slice(first, first + count)
     positions = vertices[rows] if in_place else homogeneous(vertices[rows])
 
-    def attribute(array, current, width):
+    def attribute(array, current, width, view=False):
         if array.enabled and array.data is not None:
-            data = array.data.rows()
+            data = array.data.rows(view)
             if first + count > len(data):
                 raise invalid_value("the draw reads beyond the end of an attribute array")
+            if view:                             # normals: always 3 components
+                return data[rows], True
             out = np.ones((count, width))        # a 3-component colour array has alpha 1
             out[:, :data.shape[1]] = data[rows]
             return out, True
         return np.broadcast_to(np.asarray(current, np.float64), (count, width)), False
 
-    if client.normal.enabled and client.normal.data is not None and in_place:
-        normals = client.normal.data.rows(True)
-        if first + count > len(normals):
-            raise invalid_value("the draw reads beyond the end of an attribute array")
-        normals = normals[rows]
-    else:
-        normals, _ = attribute(client.normal, state.current_normal, 3)
+    normals, _ = attribute(client.normal, state.current_normal, 3, view=in_place)
     colors, from_array = attribute(client.color, state.current_color, 4)
     if from_array and count:
         # After the draw the current colour is the last one read, as in Mesa; colour material

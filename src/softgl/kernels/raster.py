@@ -49,6 +49,8 @@ from __future__ import annotations
 import numba
 import numpy as np
 
+from .triangles import CULL_BACK, CULL_BOTH, CULL_FRONT, CULL_NONE
+
 # Depth comparison codes: GL_NEVER .. GL_ALWAYS minus 0x0200 (GL 2.1 section 4.1.5).
 DEPTH_NEVER = 0
 DEPTH_LESS = 1
@@ -90,24 +92,32 @@ def _ceil_div(a: int, b: int) -> int:
     return -((-a) // b)
 
 
+@numba.njit(cache=True)
+def _unorm8(c: float) -> int:
+    """Clamp c to [0, 1] (fmax/fmin: NaN -> 0, no branches) and convert as llvmpipe does:
+    rint(f32(c) * 255f), as an int32."""
+    c = np.fmin(np.fmax(c, 0.0), 1.0)
+    return np.int32(np.rint(np.float32(c) * _F32_255))
+
+
+@numba.njit(cache=True)
+def _unorm24(z: float) -> int:
+    """Clamp z to [0, 1] (NaN -> 0, no branches) and convert to 24-bit depth:
+    rint(f32(z) * (2^24 - 1)f), as an int32."""
+    z = np.fmin(np.fmax(z, 0.0), 1.0)
+    return np.int32(np.rint(np.float32(z) * _F32_DEPTH))
+
+
 @numba.njit("uint8(float64)", cache=True)
 def float_to_unorm8(c: float) -> int:
-    """Clamp c to [0, 1] (NaN -> 0) and convert as llvmpipe does: rint(f32(c) * 255f)."""
-    if not c > 0.0:
-        return np.uint8(0)
-    if c > 1.0:
-        c = 1.0
-    return np.uint8(np.rint(np.float32(c) * _F32_255))
+    """:func:`_unorm8` as the colour buffer's uint8."""
+    return np.uint8(_unorm8(c))
 
 
 @numba.njit("uint32(float64)", cache=True)
 def float_to_unorm24(z: float) -> int:
-    """Clamp z to [0, 1] (NaN -> 0) and convert to 24-bit depth: rint(f32(z) * (2^24 - 1)f)."""
-    if not z > 0.0:
-        return np.uint32(0)
-    if z > 1.0:
-        z = 1.0
-    return np.uint32(np.rint(np.float32(z) * _F32_DEPTH))
+    """:func:`_unorm24` as the depth buffer's uint32."""
+    return np.uint32(_unorm24(z))
 
 
 @numba.njit("boolean(int64, uint32, uint32)", cache=True)
@@ -320,24 +330,6 @@ def row_span(isetup: np.ndarray, t: int, py: int):
     return lo, hi
 
 
-# Face culling codes (glCullFace).
-CULL_NONE, CULL_FRONT, CULL_BACK, CULL_BOTH = 0, 1, 2, 3
-
-
-@numba.njit(cache=True)
-def _unorm8(c: float) -> int:
-    """float_to_unorm8 as a branch-free int32 (fmax/fmin: NaN -> 0), so span loops vectorise."""
-    c = np.fmin(np.fmax(c, 0.0), 1.0)
-    return np.int32(np.rint(np.float32(c) * _F32_255))
-
-
-@numba.njit(cache=True)
-def _unorm24(z: float) -> int:
-    """float_to_unorm24 as a branch-free int32."""
-    z = np.fmin(np.fmax(z, 0.0), 1.0)
-    return np.int32(np.rint(np.float32(z) * _F32_DEPTH))
-
-
 @numba.njit(cache=True, error_model="numpy", inline="always")
 def _shade_span(depth_buffer, color32, py, lo, hi, ry, planes, vertex_colours, depth_func,
                 write_depth, color_bits):
@@ -398,9 +390,10 @@ def raster_rows(window, codes, colours, corners, provoking, piece_window, piece_
     triangle with a non-zero code at any corner is skipped: it is outside, or clipped into
     pieces); colours (N, K) float64 per vertex (primary RGBA, secondary RGB, unused; the back
     face's from column back_offset, or back_offset -1; secondary False: primary RGBA only);
-    corners (T, 3) and provoking (T,) vertex indices; piece_window (3P, 4), piece_colours (3P, K): the clipped pieces' corners,
-    piece p drawn right after triangle piece_after[p] (non-decreasing); flat: every corner takes
-    the provoking vertex's colours (a piece's corners already carry them); front_ccw, cull_mode
+    corners (T, 3) and provoking (T,) vertex indices; piece_window (3P, 4), piece_colours
+    (3P, K): the clipped pieces' corners, piece p drawn right after triangle piece_after[p]
+    (non-decreasing); flat: every corner takes the provoking vertex's colours (a piece's
+    corners already carry them); front_ccw, cull_mode
     (CULL_*): glFrontFace and glCullFace; color32 (H, W) uint32 view of the RGBA8 buffer;
     depth_buffer (H, W) uint32; depth_func the comparison's bits (DEPTH_ALWAYS with the test
     off); write_depth 0/1; color_bits the uint32 mask of the colour bytes written.
@@ -454,9 +447,12 @@ def raster_rows(window, codes, colours, corners, provoking, piece_window, piece_
         iw0, iw1, iw2 = floats[F_IW0], floats[F_IW1], floats[F_IW2]
         # Two-sided lighting: a triangle showing its back takes the back colours.
         base = back_offset if (back_offset >= 0 and not (area >= 0)) else 0
-        r0, g0, b0, a0 = vertex_rgba[va, base], vertex_rgba[va, base + 1], vertex_rgba[va, base + 2], vertex_rgba[va, base + 3]
-        r1, g1, b1, a1 = vertex_rgba[vb, base], vertex_rgba[vb, base + 1], vertex_rgba[vb, base + 2], vertex_rgba[vb, base + 3]
-        r2, g2, b2, a2 = vertex_rgba[vc, base], vertex_rgba[vc, base + 1], vertex_rgba[vc, base + 2], vertex_rgba[vc, base + 3]
+        r0, g0 = vertex_rgba[va, base], vertex_rgba[va, base + 1]
+        b0, a0 = vertex_rgba[va, base + 2], vertex_rgba[va, base + 3]
+        r1, g1 = vertex_rgba[vb, base], vertex_rgba[vb, base + 1]
+        b1, a1 = vertex_rgba[vb, base + 2], vertex_rgba[vb, base + 3]
+        r2, g2 = vertex_rgba[vc, base], vertex_rgba[vc, base + 1]
+        b2, a2 = vertex_rgba[vc, base + 2], vertex_rgba[vc, base + 3]
         if secondary:
             # Colour sum (GL 2.1 section 3.9) per vertex; interpolation is linear in it.
             r0 += vertex_rgba[va, base + 4]
@@ -533,10 +529,11 @@ def raster_indexed(window: np.ndarray, codes: np.ndarray, colours: np.ndarray,
 
     window (N, 4) float64 [x_w, y_w, z_w, w_c]; codes (N,) uint8 (triangles touching a non-zero
     code are skipped); colours (N, K) float64 [primary RGBA, secondary RGB, unused], or with
-    secondary=False [primary RGBA] only, and the back face's from column back_offset >= 0; corners (T, 3) integer (uint32 used in place); provoking (T,) int64
-    (read only when flat); cull_mode CULL_*; color_buffer (H, W, 4) uint8; depth_buffer (H, W)
-    uint32; depth_func DEPTH_*; color_mask (4,) write enables. bands > 1 splits the rows into
-    that many bands drawn by parallel threads (identical result). pieces: clipped triangles as
+    secondary=False [primary RGBA] only, and the back face's from column back_offset >= 0;
+    corners (T, 3) integer (uint32 used in place); provoking (T,) int64 (read only when flat);
+    cull_mode CULL_*; color_buffer (H, W, 4) uint8; depth_buffer (H, W) uint32; depth_func
+    DEPTH_*; color_mask (4,) write enables. bands > 1 splits the rows into that many bands
+    drawn by parallel threads (identical result). pieces: clipped triangles as
     (window (3P, 4), colours (3P, K), after (P,)): piece p is drawn right after triangle
     after[p] (non-decreasing), its corners carrying their own colours.
     """
@@ -559,7 +556,8 @@ def raster_indexed(window: np.ndarray, codes: np.ndarray, colours: np.ndarray,
             np.ascontiguousarray(provoking, np.int64) if flat else np.zeros(0, np.int64),
             np.ascontiguousarray(piece_window, np.float64),
             np.ascontiguousarray(piece_colours, np.float64).reshape(-1, colours.shape[1]),
-            np.ascontiguousarray(piece_after, np.int64), bool(flat), bool(secondary), int(back_offset),
+            np.ascontiguousarray(piece_after, np.int64), bool(flat), bool(secondary),
+            int(back_offset),
             bool(front_ccw), int(cull_mode), color_buffer.view(np.uint32).reshape(height, -1),
             depth_buffer, func, write_depth, color_bits)
     if bands > 1:

@@ -28,8 +28,8 @@ from .clipping import clip_triangles, clip_triangles_with_edges, to_window
 from .line_assembly import assemble_lines
 from .lighting import clamp_colors, light_batch
 from ..state.raster_state import DEPTH_FUNCS
-from .rasterize import (PhongTriangles, ScreenTriangles, facing, rasterize, rasterize_phong,
-                        select_faces)
+from .rasterize import (PhongTriangles, ScreenTriangles, facing, raster_bands, rasterize,
+                        rasterize_phong, select_faces)
 from .records import LitColors, VertexBatch
 from .shading import flat_corners, smooth_corners
 from .transform import clip_from_eye, eye_from_object, eye_normals
@@ -81,7 +81,13 @@ def _corners(batch: VertexBatch, clip: np.ndarray):
     return elements[triangles.indices], elements[triangles.provoking_vertex]
 
 
-_CULL_MODES = {"front": 1, "back": 2, "front_and_back": 3}
+def _cull_code(raster) -> int:
+    """glCullFace as the kernels' CULL_* code (CULL_NONE with culling off)."""
+    from ..kernels.triangles import CULL_BACK, CULL_BOTH, CULL_FRONT, CULL_NONE
+
+    if not raster.cull_face:
+        return CULL_NONE
+    return {"front": CULL_FRONT, "back": CULL_BACK, "front_and_back": CULL_BOTH}[raster.cull_face_mode]
 
 
 def _screen(state: GLState, clip: np.ndarray, per_vertex: np.ndarray, corners: np.ndarray,
@@ -93,33 +99,28 @@ def _screen(state: GLState, clip: np.ndarray, per_vertex: np.ndarray, corners: n
     merged back into primitive order. Returns (window (T', 3, 4), varyings (T', 3, k_out),
     front (T',) bool).
     """
-    from ..kernels.triangles import EMITTED, NEEDS_CLIPPING, gather_triangles, project_vertices
+    from ..kernels.triangles import EMITTED, NEEDS_CLIPPING, gather_triangles
 
     raster = state.raster
-    n_vertices, n_triangles = len(clip), len(corners)
-    window_v = np.empty((n_vertices, 4))
-    codes = np.empty(n_vertices, np.uint8)
-    project_vertices(np.ascontiguousarray(clip), np.asarray(raster.viewport, np.float64),
-                     np.asarray(raster.depth_range, np.float64), window_v, codes)
+    n_triangles = len(corners)
+    window_v, codes = _project(state, clip)
     window = np.empty((n_triangles, 3, 4))
     varyings = np.empty((n_triangles, 3, k_out))
     front = np.empty(n_triangles, np.bool_)
     status = np.empty(n_triangles, np.int8)
-    cull = _CULL_MODES[raster.cull_face_mode] if raster.cull_face else 0
     n = gather_triangles(window_v, codes, np.ascontiguousarray(per_vertex), corners, provoking,
-                         flat, back_offset, k_out, raster.front_face_ccw, cull,
+                         flat, back_offset, k_out, raster.front_face_ccw, _cull_code(raster),
                          window, varyings, front, status)
-    need = np.flatnonzero(status == NEEDS_CLIPPING)
-    if len(need) == 0:
+    pieces = _clipped_pieces(state, clip, codes, per_vertex, corners, provoking, flat) \
+        if (status == NEEDS_CLIPPING).any() else None
+    if pieces is None:
         return window[:n], varyings[:n], front[:n]
 
     # Triangles crossing a clip plane: the stage-by-stage path, then merge in order.
-    corner_values = flat_corners(per_vertex, provoking[need]) if flat else smooth_corners(per_vertex, corners[need])
-    clipped_pos, clipped_vary, source = clip_triangles(clip[corners[need]], corner_values)
-    piece_window = to_window(clipped_pos, raster.viewport, raster.depth_range)
+    piece_window = pieces[0].reshape(-1, 3, 4)
     piece_front, keep = facing(piece_window, raster)
-    piece_vary = select_faces(clipped_vary, piece_front, back_offset, k_out)
-    order = np.argsort(np.concatenate([np.flatnonzero(status == EMITTED), need[source[keep]]]), kind="stable")
+    piece_vary = select_faces(pieces[1].reshape(len(piece_window), 3, -1), piece_front, back_offset, k_out)
+    order = np.argsort(np.concatenate([np.flatnonzero(status == EMITTED), pieces[2][keep]]), kind="stable")
     return (np.concatenate([window[:n], piece_window[keep]])[order],
             np.concatenate([varyings[:n], piece_vary[keep]])[order],
             np.concatenate([front[:n], piece_front[keep]])[order])
@@ -235,7 +236,7 @@ def draw_triangles(state: GLState, framebuffer: Framebuffer, batch: VertexBatch)
     raster = state.raster
     face_columns = 8 if _has_secondary(state) else 4
     raster_indexed(window, codes, per_vertex, corners, provoking, flat, face_columns if two_sided else -1,
-                   raster.front_face_ccw, _CULL_MODES[raster.cull_face_mode] if raster.cull_face else 0,
+                   raster.front_face_ccw, _cull_code(raster),
                    framebuffer.color, framebuffer.depth, bool(raster.depth_test),
                    DEPTH_FUNCS.index(raster.depth_func), bool(raster.depth_mask),
                    np.array(raster.color_mask, np.bool_), bands=raster_bands(len(corners), framebuffer),
@@ -280,16 +281,6 @@ def _vertex_stage(state: GLState, batch: VertexBatch):
         per_vertex[rows] = lit
         window[rows], codes[rows] = _project(state, clip[rows])
     return clip, per_vertex, two_sided, window, codes
-
-
-def raster_bands(n_triangles: int, framebuffer: Framebuffer) -> int:
-    """Row bands for the rasteriser: one per thread when the draw is big enough to pay for
-    waking them."""
-    import numba
-
-    if n_triangles >= 256 and framebuffer.width * framebuffer.height >= 128 * 128:
-        return numba.get_num_threads()
-    return 1
 
 
 def _chunks(count: int):

@@ -63,11 +63,14 @@ def select_faces(varyings: np.ndarray, front: np.ndarray, back_offset: int, k_ou
     return np.ascontiguousarray(chosen)
 
 
-def _worth_threads(n_triangles: int, framebuffer) -> bool:
-    """Whether a draw is big enough for the banded parallel Phong kernel (per-fragment lighting
-    pays for the threads: 9 vs 16 ms at 6k triangles): waking the thread pool costs more than
-    a small draw."""
-    return n_triangles >= 256 and framebuffer.width * framebuffer.height >= 128 * 128
+def raster_bands(n_triangles: int, framebuffer) -> int:
+    """Row bands for the rasterisers: one per thread when the draw is big enough to pay for
+    waking the thread pool, else 1."""
+    import numba
+
+    if n_triangles >= 256 and framebuffer.width * framebuffer.height >= 128 * 128:
+        return numba.get_num_threads()
+    return 1
 
 
 def rasterize(triangles: ScreenTriangles, framebuffer, raster: RasterState) -> None:
@@ -76,8 +79,8 @@ def rasterize(triangles: ScreenTriangles, framebuffer, raster: RasterState) -> N
 
     if len(triangles.window) == 0:
         return
-    # Sequential: measured on 2 cores, the banded parallel kernel is no faster for Gouraud
-    # (6.1 vs 6.4 ms at 6k triangles, 24 vs 21 ms at 57k, 929 vs 665 ms at 1M / 1080p).
+    # Explicit screen triangles (glPolygonMode's filled faces): one thread. Ordinary draws
+    # take pipeline/draw.draw_triangles, which uses raster_bands.
     raster_triangles(triangles.window, triangles.varyings.astype(np.float64, copy=False),
                      framebuffer.color, framebuffer.depth,
                      bool(raster.depth_test), DEPTH_FUNCS.index(raster.depth_func),
@@ -99,4 +102,4 @@ def rasterize_phong(triangles: PhongTriangles, framebuffer, state) -> None:
                  bool(raster.depth_mask), np.array(raster.color_mask, np.uint8),
                  pack_lights(state.lights), pack_materials(state.front_material, state.back_material),
                  pack_tracked(state.color_material), pack_model(state.light_model),
-                 parallel=_worth_threads(len(triangles.window), framebuffer))
+                 parallel=raster_bands(len(triangles.window), framebuffer) > 1)
