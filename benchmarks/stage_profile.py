@@ -136,15 +136,23 @@ def markdown(results: list[tuple[Case, dict[str, float]]]) -> list[str]:
     return lines
 
 
-def cprofile(case: Case, frames: int, out: Path, top: int = 30) -> str:
-    """cProfile ``frames`` frames of ``case`` (after warm-up); writes the top functions by
-    internal time and by cumulative time to ``out`` and returns that text."""
+def _warm_engine(case: Case):
+    """A softgl engine with ``case`` prepared and two frames drawn, or None if it cannot run."""
     from benchmarks.softgl_side import SoftglEngine
 
     e = SoftglEngine()
     if e.prepare(case.to_json()) is not None:
-        return ""
+        return None
     e.frames(2)
+    return e
+
+
+def cprofile(case: Case, frames: int, out: Path, top: int = 30) -> str:
+    """cProfile ``frames`` frames of ``case`` (after warm-up); writes the top functions by
+    internal time and by cumulative time to ``out`` and returns that text."""
+    e = _warm_engine(case)
+    if e is None:
+        return ""
     prof = cProfile.Profile()
     prof.enable()
     e.frames(frames)
@@ -163,12 +171,9 @@ def pyinstrument_tree(case: Case, frames: int, out: Path) -> str:
     the Python frame that called them) over ``frames`` frames of ``case``, written to ``out``."""
     from pyinstrument import Profiler
 
-    from benchmarks.softgl_side import SoftglEngine
-
-    e = SoftglEngine()
-    if e.prepare(case.to_json()) is not None:
+    e = _warm_engine(case)
+    if e is None:
         return ""
-    e.frames(2)
     prof = Profiler(interval=0.0002)
     prof.start()
     e.frames(frames)
@@ -192,17 +197,13 @@ def main(argv: list[str] | None = None) -> int:
         cases += [replace(c, shading="phong") for c in cases[:2]]
     cases += [replace(c, mode="immediate") for c in cases[:2]]
     print("\n".join(markdown([(c, stage_times(c, args.frames)) for c in cases])))
-    if args.cprofile:
+    for wanted, prefix, profile in ((args.cprofile, "profile", cprofile),
+                                    (args.pyinstrument, "pyinstrument", pyinstrument_tree)):
+        if not wanted:
+            continue
         for c in cases:
-            tag = f"{c.triangles // 1000}k_{c.mode}_{c.shading}"
-            path = REPO / "benchmarks" / f"profile_{tag}.txt"
-            cprofile(c, args.frames, path)
-            print(f"wrote {path}")
-    if args.pyinstrument:
-        for c in cases:
-            tag = f"{c.triangles // 1000}k_{c.mode}_{c.shading}"
-            path = REPO / "benchmarks" / f"pyinstrument_{tag}.txt"
-            pyinstrument_tree(c, args.frames, path)
+            path = REPO / "benchmarks" / f"{prefix}_{c.triangles // 1000}k_{c.mode}_{c.shading}.txt"
+            profile(c, args.frames, path)
             print(f"wrote {path}")
     return 0
 
