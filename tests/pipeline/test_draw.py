@@ -76,3 +76,153 @@ def test_indexed_path_equals_stage_by_stage_path(seed):
     assert codes.any() and not codes.all()
     if not (state.raster.cull_face and state.raster.cull_face_mode == "front_and_back"):
         assert fast.color.any()
+
+
+# --- Robustness (issue 10): no vertex value makes drawing raise -------------------------------
+
+import os  # noqa: E402
+
+from hypothesis import HealthCheck, given, settings, strategies as st  # noqa: E402
+
+_PRIMITIVES = [GL.GL_POINTS, GL.GL_LINES, GL.GL_LINE_STRIP, GL.GL_LINE_LOOP, GL.GL_TRIANGLES,
+               GL.GL_TRIANGLE_STRIP, GL.GL_TRIANGLE_FAN, GL.GL_QUADS, GL.GL_QUAD_STRIP, GL.GL_POLYGON]
+_SHADING = ["flat", "smooth", "phong", "feedback", "polygon_line"]
+# Finite in and around the view volume, huge, non-finite, and around the near plane of
+# glFrustum(-1, 1, -1, 1, 1, 10) after glTranslatef(0, 0, -3) (eye z = -1 is object z = 2).
+_COORDINATE = st.one_of(
+    st.floats(-3.0, 3.0),
+    st.sampled_from([1e30, -1e30, 3.4e38, -3.4e38, 1e300, -1e300, 5e-324]),
+    st.sampled_from([float("nan"), float("inf"), float("-inf")]),
+    st.floats(1.9, 3.1),
+)
+_VERTEX = st.tuples(_COORDINATE, _COORDINATE, _COORDINATE)
+
+
+def _robust_context(shading: str, perspective: bool):
+    ctx = softgl.Context(24, 20)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    if perspective:
+        GL.glMatrixMode(GL.GL_PROJECTION)
+        GL.glFrustum(-1, 1, -1, 1, 1, 10)
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        GL.glTranslatef(0, 0, -3)
+    if shading in ("phong", "smooth", "polygon_line"):
+        GL.glEnable(GL.GL_LIGHTING)
+        GL.glEnable(GL.GL_LIGHT0)
+    GL.glShadeModel({"flat": GL.GL_FLAT, "phong": GL.GL_PHONG_SOFTGL}.get(shading, GL.GL_SMOOTH))
+    if shading == "polygon_line":
+        GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE)
+    if shading == "feedback":
+        GL.glFeedbackBuffer(100000, GL.GL_4D_COLOR_TEXTURE)
+        GL.glRenderMode(GL.GL_FEEDBACK)
+    return ctx
+
+
+@settings(max_examples=int(os.environ.get("SOFTGL_ROBUST_EXAMPLES", 150)), deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(mode=st.sampled_from(_PRIMITIVES), shading=st.sampled_from(_SHADING), perspective=st.booleans(),
+       vertices=st.lists(_VERTEX, min_size=1, max_size=12), indexed=st.booleans())
+def test_any_vertex_values_draw_without_raising(monkeypatch, mode, shading, perspective, vertices, indexed):
+    # Section 2.12 drops or clips whatever lies outside the view volume, NaN and inf included:
+    # drawing never raises, and no error is left for a later, unrelated call to report.
+    monkeypatch.setattr(softgl, "ERROR_CHECKING", True)
+    with _robust_context(shading, perspective):
+        if indexed:
+            GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+            GL.glVertexPointer(3, GL.GL_DOUBLE, 0, np.array(vertices, np.float64))
+            GL.glDrawElements(mode, len(vertices), GL.GL_UNSIGNED_INT, np.arange(len(vertices), dtype=np.uint32))
+        else:
+            for _ in range(2):       # twice: consecutive GL_TRIANGLES / GL_QUADS batches are queued
+                GL.glBegin(mode)
+                for v in vertices:
+                    GL.glNormal3f(v[1], v[2], v[0])
+                    GL.glVertex3f(*v)
+                GL.glEnd()
+        GL.glFinish()
+        if shading == "feedback":
+            GL.glRenderMode(GL.GL_RENDER)
+        assert GL.glGetError() == GL.GL_NO_ERROR
+
+
+def _outside_then_visible(GL, GLU=None):
+    """The issue's triangle (outside the view volume, crossing the x = w and y = w planes), a
+    NaN rectangle, a NaN-cornered and a near-plane-crossing triangle, all queued in one
+    GL_TRIANGLES draw with a visible one, so the comparison shows the draw went on."""
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glFrustum(-1, 1, -1, 1, 1, 10)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glTranslatef(0, 0, -2)
+    GL.glBegin(GL.GL_TRIANGLES)
+    GL.glColor3f(0.9, 0.6, 0.2)
+    for v in [(4, 1, 0), (1, 4, 0), (4, 4, 0), (0.2, 0.1, float("nan")), (0.5, 0.2, 0), (0.1, 0.6, 0)]:
+        GL.glVertex3f(*v)
+    GL.glEnd()
+    GL.glRectf(float("nan"), 0.0, 0.5, 0.5)
+    GL.glBegin(GL.GL_TRIANGLE_FAN)          # crosses the near plane (eye z = -1 at object z = 1)
+    GL.glColor3f(0.2, 0.5, 0.9)
+    for v in [(-0.8, -0.8, 0.0), (-0.2, -0.8, 0.0), (-0.2, -0.2, 1.5), (-0.8, -0.2, 1.5)]:
+        GL.glVertex3f(*v)
+    GL.glEnd()
+    GL.glBegin(GL.GL_TRIANGLES)
+    GL.glColor3f(0.3, 0.9, 0.4)
+    for v in [(-0.9, 0.2, 0), (-0.3, 0.2, 0), (-0.6, 0.8, 0)]:
+        GL.glVertex3f(*v)
+    GL.glEnd()
+
+
+@pytest.mark.parametrize("shade_model", ["GL_FLAT", "GL_SMOOTH"])
+def test_triangles_clipped_to_nothing_draw_like_mesa(shade_model):
+    from tests.conformance.compare import assert_images_match
+    from tests.conformance.mesa import render_mesa, require_mesa
+    from tests.conformance.softgl_side import render_softgl
+
+    require_mesa()
+
+    def scene(GL, GLU):
+        GL.glShadeModel(getattr(GL, shade_model))
+        _outside_then_visible(GL)
+
+    mesa = render_mesa(scene, 48, 40)
+    assert mesa.any()
+    assert_images_match(render_softgl(scene, 48, 40), mesa, f"clipped_to_nothing_{shade_model}")
+
+
+def test_triangles_clipped_to_nothing_feed_back_like_mesa():
+    from tests.conformance.compare import assert_feedback_match
+    from tests.conformance.mesa import mesa_feedback, require_mesa
+    from tests.conformance.softgl_side import softgl_feedback
+
+    require_mesa()
+    assert_feedback_match(softgl_feedback(_outside_then_visible, 48, 40),
+                          mesa_feedback(_outside_then_visible, 48, 40))
+
+
+def test_triangles_clipped_to_nothing_phong_covers_what_mesa_does(monkeypatch):
+    # Per-pixel Phong has no Mesa counterpart; its coverage is Mesa's smooth-shaded coverage.
+    from tests.conformance.mesa import render_mesa, require_mesa
+
+    require_mesa()
+    monkeypatch.setattr(softgl, "ERROR_CHECKING", True)
+    mesa = render_mesa(lambda GL, GLU: _outside_then_visible(GL), 48, 40)
+    with softgl.Context(48, 40) as ctx:
+        GL.glEnable(GL.GL_LIGHTING)
+        GL.glEnable(GL.GL_LIGHT0)
+        GL.glShadeModel(GL.GL_PHONG_SOFTGL)
+        _outside_then_visible(GL)
+        image = ctx.image()
+    np.testing.assert_array_equal(image.any(axis=2), mesa.any(axis=2))
+
+
+def test_queued_batch_leaves_the_next_call_its_own_error(monkeypatch):
+    # The queued GL_TRIANGLES batch is drawn when the next command runs; that command then
+    # reports its own error (here glEnable's INVALID_ENUM), nothing from the batch.
+    monkeypatch.setattr(softgl, "ERROR_CHECKING", True)
+    with softgl.Context(16, 16):
+        GL.glBegin(GL.GL_TRIANGLES)
+        GL.glVertex2f(2, .5)
+        GL.glVertex2f(.5, 2)
+        GL.glVertex2f(2, 2)
+        GL.glEnd()
+        with pytest.raises(GL.GLError) as info:
+            GL.glEnable(0x1234)
+        assert info.value.err == GL.GL_INVALID_ENUM

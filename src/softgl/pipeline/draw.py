@@ -119,7 +119,8 @@ def _screen(state: GLState, clip: np.ndarray, per_vertex: np.ndarray, corners: n
     # Triangles crossing a clip plane: the stage-by-stage path, then merge in order.
     piece_window = pieces[0].reshape(-1, 3, 4)
     piece_front, keep = facing(piece_window, raster)
-    piece_vary = select_faces(pieces[1].reshape(len(piece_window), 3, -1), piece_front, back_offset, k_out)
+    piece_vary = select_faces(pieces[1].reshape(len(piece_window), 3, per_vertex.shape[1]), piece_front,
+                              back_offset, k_out)
     order = np.argsort(np.concatenate([np.flatnonzero(status == EMITTED), pieces[2][keep]]), kind="stable")
     return (np.concatenate([window[:n], piece_window[keep]])[order],
             np.concatenate([varyings[:n], piece_vary[keep]])[order],
@@ -215,8 +216,10 @@ def _clipped_pieces(state: GLState, clip, codes, per_vertex, corners, provoking,
     values = flat_corners(per_vertex, provoking[need]) if flat else smooth_corners(per_vertex, corners[need])
     piece_clip, piece_values, source = clip_triangles(clip[corners[need]], values)
     piece_window = to_window(piece_clip, state.raster.viewport, state.raster.depth_range)
-    # a flat piece has the provoking colours at every corner already
-    return piece_window.reshape(-1, 4), piece_values.reshape(3 * len(piece_window), -1), need[source]
+    # a flat piece has the provoking colours at every corner already; the column count is
+    # explicit because every triangle may clip away (no pieces: a reshape cannot infer it)
+    return (piece_window.reshape(-1, 4), piece_values.reshape(3 * len(piece_window), per_vertex.shape[1]),
+            need[source])
 
 
 def draw_triangles(state: GLState, framebuffer: Framebuffer, batch: VertexBatch) -> None:
