@@ -365,3 +365,49 @@ def test_bitmap_depth_values_match_mesa():
     ctx = softgl.Context(16, 4)
     draw(softgl.GL)
     assert ctx.framebuffer.depth[0, :len(zs)].tolist() == ours
+
+
+# --- non-finite raster positions and bitmap origins (GL 2.1 section 2.1.1) ------------------
+
+NAN, INF = float("nan"), float("inf")
+# (window x, xorig, xmove): NaN / inf / beyond-GLfloat positions, origins and moves.
+NON_FINITE_BITMAPS = {
+    "x inf": (1e300, 0.0, 1.0), "xorig inf": (10.0, INF, 1.0), "xorig -inf": (10.0, -INF, 1.0),
+    "xorig huge": (10.0, 3e38, 1.0), "x - xorig overflows": (3e38, -3e38, 0.0),
+    "xmove inf": (10.0, 0.0, INF), "xmove beyond float": (10.0, 0.0, 1e300),
+    "x nan": (NAN, 0.0, 1.0), "xorig nan": (10.0, NAN, 1.0),
+}
+
+
+def _non_finite_bitmap(x, xorig, xmove):
+    return [lambda GL: GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1), lambda GL: GL.glWindowPos2f(x, 10.0),
+            lambda GL: GL.glBitmap(10, 12, xorig, 0.0, xmove, 0.0, LETTER_F)]
+
+
+@pytest.mark.parametrize("name", NON_FINITE_BITMAPS)
+def test_non_finite_bitmaps_keep_mesa_state(name):
+    # No exception; no error; the raster position (NaN and inf included) as Mesa's.
+    steps = [*_non_finite_bitmap(*NON_FINITE_BITMAPS[name]), _queries]
+    mesa = mesa_run(steps, W, H)
+    ours = softgl_run(steps, W, H)
+    assert [r.error for r in ours] == [r.error for r in mesa] == [0] * len(steps)
+    np.testing.assert_allclose(ours[-1].value, mesa[-1].value, rtol=2e-6, atol=2e-6)
+
+
+@pytest.mark.parametrize("name", NON_FINITE_BITMAPS)
+def test_non_finite_bitmaps_draw_like_mesa(name):
+    def scene(GL, with_bitmap=True):
+        _setup(GL)
+        GL.glColor3f(1.0, 0.8, 0.3)
+        if with_bitmap:
+            for step in _non_finite_bitmap(*NON_FINITE_BITMAPS[name]):
+                step(GL)
+        _letter_f(GL, x=20.0, y=20.0)        # and the next bitmap is drawn as usual
+
+    if "nan" not in name:
+        _same_image(scene)
+        return
+    # A NaN origin: the result is unspecified (section 2.1.1); softgl draws nothing, llvmpipe
+    # one row of the bitmap at x = 0 (docs/CONFORMANCE.md).
+    ours = render_softgl(lambda GL, GLU: scene(GL), W, H)
+    np.testing.assert_array_equal(ours, render_mesa(lambda GL, GLU: scene(GL, with_bitmap=False), W, H))

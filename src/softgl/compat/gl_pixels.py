@@ -45,7 +45,13 @@ BITMAP_EPSILON = np.float32(0.0001)
 
 def set_raster_pos(ctx, obj: np.ndarray) -> None:
     """Section 2.13: transform object coordinates obj (4,) like a vertex, clip the point against
-    the view volume, map it to window coordinates; colour and distance as for a vertex."""
+    the view volume, map it to window coordinates; colour and distance as for a vertex.
+    NaN and infinite input is legal GL (the point is clipped), so numpy's warnings are silenced."""
+    with np.errstate(all="ignore"):
+        _set_raster_pos(ctx, obj)
+
+
+def _set_raster_pos(ctx, obj: np.ndarray) -> None:
     state = ctx.state
     rp = raster_pos_of(ctx)
     modelview = state.modelview.top
@@ -86,7 +92,8 @@ def set_window_pos(ctx, x: float, y: float, z: float) -> None:
     rp = raster_pos_of(ctx)
     near, far = state.raster.depth_range
     z = min(max(float(z), 0.0), 1.0)
-    rp.position = np.array([x, y, near + z * (far - near), 1.0], np.float32)
+    with np.errstate(over="ignore"):          # a double beyond GLfloat's range becomes inf
+        rp.position = np.array([x, y, near + z * (far - near), 1.0], np.float32)
     rp.valid = True
     rp.distance = 0.0
     rp.color = clamp_colors(np.asarray(state.current_color, np.float64)).astype(np.float32)
@@ -286,15 +293,19 @@ def _draw_bitmap(ctx, width, height, xorig, yorig, xmove, ymove, bits_of) -> Non
     if not rp.valid:
         return
     f32 = np.float32
-    if width and height and ctx.state.render_mode == "render":
-        x0 = int(np.floor(rp.position[0] + BITMAP_EPSILON - f32(xorig)))
-        y0 = int(np.floor(rp.position[1] + BITMAP_EPSILON - f32(yorig)))
-        fb = ctx.framebuffer
-        write_bitmap(fb.color, fb.depth, bits_of(), x0, y0, bitmap_color(rp.color),
-                     bitmap_depth(rp.position[2]), ctx.state.raster)
-    rp.position = rp.position.copy()
-    rp.position[0] += f32(xmove)
-    rp.position[1] += f32(ymove)
+    # GLfloat arithmetic as Mesa's: 1e300 becomes inf, inf - inf NaN, without numpy warnings.
+    with np.errstate(over="ignore", invalid="ignore"):
+        x = rp.position[0] + BITMAP_EPSILON - f32(xorig)
+        y = rp.position[1] + BITMAP_EPSILON - f32(yorig)
+        # Section 2.1.1: a non-finite origin gives an unspecified result; softgl draws nothing.
+        if width and height and ctx.state.render_mode == "render" and np.isfinite(x) and np.isfinite(y):
+            x0, y0 = int(np.floor(x)), int(np.floor(y))
+            fb = ctx.framebuffer
+            write_bitmap(fb.color, fb.depth, bits_of(), x0, y0, bitmap_color(rp.color),
+                         bitmap_depth(rp.position[2]), ctx.state.raster)
+        rp.position = rp.position.copy()
+        rp.position[0] += f32(xmove)
+        rp.position[1] += f32(ymove)
 
 
 def _bitmap(ctx, width, height, xorig, yorig, xmove, ymove, bitmap=None):
