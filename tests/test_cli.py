@@ -12,6 +12,7 @@ import pytest
 
 from conformance.softgl_side import require_softgl
 
+import softgl
 from softgl import cli
 
 # A stand-in tutorial: step N clears a 640x480 window to red level 10*N (exercises the
@@ -173,3 +174,19 @@ def test_real_tutorial_step1_is_a_red_teapot(tmp_path):
     lit = img.max(axis=2) > 0
     assert 0.05 < lit.mean() < 0.5
     assert (img[lit] == (255, 0, 0)).all()
+
+
+def test_version_is_the_installed_distributions(capsys):
+    # One version number: the package metadata pip installed is read from softgl.__version__.
+    from importlib.metadata import version
+
+    with pytest.raises(SystemExit) as exit_:
+        cli.main(["--version"])
+    assert exit_.value.code == 0
+    assert capsys.readouterr().out.strip() == f"softgl {version('softgl')}" == f"softgl {softgl.__version__}"
+
+
+def test_package_is_typed():
+    from importlib.resources import files
+
+    assert files("softgl").joinpath("py.typed").is_file()
