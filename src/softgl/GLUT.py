@@ -98,8 +98,40 @@ globals().update(_names.MODULES)
 globals().update({name: _GL_CONSTANTS[name] for name in (
     "GL_BYTE", "GL_CHAR", "GL_DOUBLE", "GL_FALSE", "GL_FIXED", "GL_FLOAT", "GL_HALF_FLOAT",
     "GL_HALF_NV", "GL_INT", "GL_SHORT", "GL_TRUE", "GL_UNSIGNED_BYTE", "GL_UNSIGNED_INT",
-    "GL_UNSIGNED_INT64", "GL_UNSIGNED_SHORT", "GL_VOID_P") if name in _GL_CONSTANTS})
+    "GL_UNSIGNED_INT64", "GL_UNSIGNED_SHORT", "GL_VOID_P", "GL_INT64") if name in _GL_CONSTANTS})
+globals().update({name: getattr(_names, name) for name in ("GL_CHAR", "GL_VOID_P", "lazy")})
 from .glut.windows import *  # noqa: F401,F403
+
+# PyOpenGL's GLUT-level helpers (OpenGL.GLUT.special, OpenGL.extensions, the platform).
+HAVE_FREEGLUT = True
+INITIALIZED = False  # PyOpenGL's module flag as a star import copies it, before glutInit
+FUNCTION_TYPE = _names.ctypes.CFUNCTYPE
+
+
+def available(entry_point) -> bool:
+    """PyOpenGL 4's OpenGL.extensions.available: whether softgl implements the entry point."""
+    return callable(entry_point) and not getattr(entry_point, "softgl_unimplemented", False)
+
+
+def CurrentContextIsValid() -> bool:  # noqa: N802 (PyOpenGL's name)
+    """PyOpenGL's platform check: True when a softgl context is current."""
+    from .compat.core import get_current_or_none
+    return get_current_or_none() is not None
+
+
+def cleanupWindowContext(window) -> bool:  # noqa: N802 (PyOpenGL 4's name)
+    """PyOpenGL 4's OpenGL.GLUT.special.cleanupWindowContext: softgl keeps no per-context
+    PyOpenGL data, so there is nothing to clean; True when the window exists."""
+    try:
+        glutSetWindow(window)  # noqa: F405 (from .glut.windows)
+    except Exception:  # noqa: BLE001 (PyOpenGL: it never raises)
+        return False
+    return True
+
+
+def fgDeinitialize() -> None:  # noqa: N802 (freeglut's name)
+    """freeglut's fgDeinitialize (PyOpenGL exports it): forget every window and glutInit."""
+    _state_mod._reset()
 
 # The private names of the one-file softgl.GLUT, kept for tests and the CLI, by owning submodule.
 _PRIVATE: dict[types.ModuleType, tuple[str, ...]] = {
@@ -137,4 +169,6 @@ sys.modules[__name__].__class__ = _Namespace
 __all__ = sorted(
     [n for n in globals() if (n.startswith("glut") or n.startswith("GLUT")) and n != "GLUTError"]
     + _names.TYPES + _GLUT_HELPERS + list(_names.MODULES) + [n for n in globals() if n.startswith("GL_")]
+    + ["lazy", "HAVE_FREEGLUT", "INITIALIZED", "FUNCTION_TYPE", "available", "CurrentContextIsValid",
+       "cleanupWindowContext", "fgDeinitialize"]
 )

@@ -50,6 +50,8 @@ def build_parser() -> argparse.ArgumentParser:
         prog="softgl",
         description="softgl: the OpenGL fixed-function lighting pipeline in Python (headless).",
     )
+    from . import __version__
+    parser.add_argument("--version", action="version", version=f"softgl {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for name, (help_text, setup) in _COMMANDS.items():
         p = sub.add_parser(name, help=help_text, description=help_text)

@@ -10,7 +10,7 @@ import sys
 import traceback
 
 from . import errors as error
-from .enums import Constant  # noqa: F401 (exported through HELPERS)
+from .enums import CONSTANTS, Constant  # noqa: F401 (Constant exported through HELPERS)
 from .errors import Error, GLError, NullFunctionError  # noqa: F401
 
 
@@ -76,9 +76,75 @@ def as_8_bit(value, encoding: str = "utf-8") -> bytes:
     return value if isinstance(value, (bytes, bytearray)) else str(value).encode(encoding)
 
 
-TYPES = [n for n in dir() if n.startswith("GL") and n[2:3].islower()]
+# Callback and handle types (OpenGL.raw.GL._types); GL_CHAR and GL_VOID_P are PyOpenGL's
+# array-type markers, not enums.
+GLDEBUGPROC = GLDEBUGPROCARB = GLDEBUGPROCKHR = ctypes.CFUNCTYPE(
+    None, GLenum, GLenum, GLuint, GLenum, GLsizei, ctypes.c_char_p, ctypes.c_void_p)
+GLDEBUGPROCAMD = ctypes.CFUNCTYPE(None, GLuint, GLenum, GLenum, GLsizei, ctypes.c_char_p, ctypes.c_void_p)
+GLVULKANPROCNV = ctypes.CFUNCTYPE(None)
+GLeglClientBufferEXT = ctypes.c_void_p
+GLenumArray = ctypes.POINTER(GLenum)
+GLintArray = ctypes.POINTER(GLint)
+GL_CHAR = bytes
+GL_VOID_P = object()
+ARRAY_TYPE_TO_CONSTANT = [(name, CONSTANTS[enum]) for name, enum in (
+    ("GLclampd", "GL_DOUBLE"), ("GLclampf", "GL_FLOAT"), ("GLfloat", "GL_FLOAT"), ("GLdouble", "GL_DOUBLE"),
+    ("GLbyte", "GL_BYTE"), ("GLshort", "GL_SHORT"), ("GLint", "GL_INT"), ("GLubyte", "GL_UNSIGNED_BYTE"),
+    ("GLushort", "GL_UNSIGNED_SHORT"), ("GLuint", "GL_UNSIGNED_INT"), ("GLenum", "GL_UNSIGNED_INT"))]
+
+
+def as_int(value) -> int:
+    """PyOpenGL 4's OpenGL._scalar.as_int: a size-1 query result (scalar or 1-element array) as int."""
+    try:
+        len(value)
+    except TypeError:
+        pass
+    else:
+        value = value[0]
+    return int(getattr(value, "value", value))
+
+
+def buffer_offset(value):
+    """PyOpenGL 4's buffer_offset: a Python int (not bool) as a byte offset into a bound buffer."""
+    return ctypes.c_void_p(value) if type(value) is int else None
+
+
+class ArrayDatatype:
+    """PyOpenGL's OpenGL.arrays.ArrayDatatype, for the sizes programs compute with it."""
+
+    @staticmethod
+    def asArray(value, typeCode=None):  # noqa: N802,N803 (PyOpenGL's names)
+        import numpy as np
+        return np.ascontiguousarray(value)
+
+    @staticmethod
+    def arrayByteCount(value) -> int:  # noqa: N802
+        import numpy as np
+        return int(np.asarray(value).nbytes)
+
+    @staticmethod
+    def arraySize(value, typeCode=None) -> int:  # noqa: N802,N803
+        import numpy as np
+        return int(np.asarray(value).size)
+
+
+def lazy(base_function):
+    """PyOpenGL's OpenGL.lazywrapper.lazy: `@lazy(f) def g(f, *args)` calls g with f first."""
+    def wrap(wrapper):
+        def with_base(*args, **kwargs):
+            return wrapper(base_function, *args, **kwargs)
+        with_base.__name__ = with_base.__qualname__ = wrapper.__name__
+        with_base.__doc__ = wrapper.__doc__
+        with_base.wrappedOperation = base_function
+        return with_base
+    return wrap
+
+
+TYPES = [n for n in dir() if n.startswith("GL") and n[2:3].islower()] + [
+    "GLDEBUGPROC", "GLDEBUGPROCAMD", "GLDEBUGPROCARB", "GLDEBUGPROCKHR", "GLVULKANPROCNV"]
 MODULES = {"ctypes": ctypes, "sys": sys, "os": os, "traceback": traceback, "logging": logging, "error": error}
 HELPERS = ["Constant", "Error", "GLError", "NullFunctionError", "GLUError", "GLUTError", "GLerror",
            "GLUerror", "GLUTerror", "ArgumentError", "sizeof", "c_int", "c_char_p", "c_ubyte",
            "c_void_p", "ctypes_version", "bytes", "unicode", "long", "integer_types", "size_t",
-           "int32_t", "int64_t", "void", "as_8_bit"]
+           "int32_t", "int64_t", "void", "as_8_bit", "as_int", "buffer_offset", "GL_CHAR", "GL_VOID_P",
+           "ARRAY_TYPE_TO_CONSTANT", "ArrayDatatype"]
