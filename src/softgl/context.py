@@ -1,4 +1,5 @@
-"""softgl.Context: an offscreen RGBA framebuffer with a depth buffer, and all GL state."""
+"""softgl.Context: an offscreen RGBA framebuffer (by default with a depth buffer), and all GL
+state."""
 from __future__ import annotations
 
 import numpy as np
@@ -14,13 +15,22 @@ class Context:
         with softgl.Context(640, 480) as ctx:
             ...GL calls...
             ctx.save("out.png")
+
+    The framebuffer's configuration, as an OSMesa context's: `depth` a 24-bit depth buffer
+    (without one the depth test always passes, GL 2.1 section 4.1.5), `stencil` an 8-bit
+    stencil buffer (cleared and read back; the stencil test is not implemented), `alpha` an
+    alpha channel (without one alpha reads back as 1), `double_buffered` what
+    `GL_DOUBLEBUFFER` reports (GLUT's GLUT_DOUBLE windows).
     """
 
-    def __init__(self, width: int, height: int):
+    def __init__(self, width: int, height: int, *, depth: bool = True, stencil: bool = False,
+                 alpha: bool = True, double_buffered: bool = False):
         width, height = _size(width, height)
         self.state = GLState()
         self.state.raster.viewport = (0, 0, width, height)
-        self._framebuffer = Framebuffer(width, height)
+        self._framebuffer = Framebuffer(width, height, depth=_flag("depth", depth),
+                                        stencil=_flag("stencil", stencil), alpha=_flag("alpha", alpha))
+        self.double_buffered = _flag("double_buffered", double_buffered)
         self.pending: list = []        # immediate-mode batches not yet drawn (see submit)
         self.error = 0                 # the GL error flag (section 2.5)
         self.in_begin_end = False
@@ -90,7 +100,7 @@ class Context:
         """Reallocate the buffers (contents cleared); GL state, the viewport included, is kept."""
         width, height = _size(width, height)
         self.flush()
-        self._framebuffer = Framebuffer(width, height)
+        self._framebuffer = self._framebuffer.resized(width, height)
 
     def image(self) -> np.ndarray:
         """The colour buffer as (height, width, 3) uint8, top row first."""
@@ -109,6 +119,12 @@ class Context:
         if core.get_current_or_none() is self:
             core.make_current(self._previous)
         self._previous = None
+
+
+def _flag(name: str, value) -> bool:
+    if not isinstance(value, (bool, int, np.integer)):
+        raise ValueError(f"softgl.Context: {name} must be True or False, got {value!r}")
+    return bool(value)
 
 
 def _size(width, height) -> tuple[int, int]:

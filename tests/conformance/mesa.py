@@ -67,15 +67,18 @@ def require_mesa() -> None:
 
 
 @contextmanager
-def _context(width: int, height: int) -> Iterator[np.ndarray]:
+def _context(width: int, height: int, *, depth: bool = True, stencil: bool = False,
+             alpha: bool = True) -> Iterator[np.ndarray]:
     """A fresh current OSMesa context; yields its (height, width, 4) uint8 colour buffer
-    (bottom row first)."""
+    (bottom row first; 3 channels without alpha). The configuration is softgl.Context's:
+    OSMESA_RGBA or OSMESA_RGB, 24 or 0 depth bits, 8 or 0 stencil bits."""
     if _import_error is not None:
         raise RuntimeError(_import_error)
-    ctx = _osmesa.OSMesaCreateContextExt(_osmesa.OSMESA_RGBA, 24, 0, 0, None)
+    ctx = _osmesa.OSMesaCreateContextExt(_osmesa.OSMESA_RGBA if alpha else _osmesa.OSMESA_RGB,
+                                         24 if depth else 0, 8 if stencil else 0, 0, None)
     if not ctx:
         raise RuntimeError("OSMesaCreateContextExt failed")
-    buf = _arrays.GLubyteArray.zeros((height, width, 4))
+    buf = _arrays.GLubyteArray.zeros((height, width, 4 if alpha else 3))
     try:
         if not _osmesa.OSMesaMakeCurrent(ctx, buf, _GL.GL_UNSIGNED_BYTE, width, height):
             raise RuntimeError("OSMesaMakeCurrent failed")
@@ -92,12 +95,13 @@ def _context(width: int, height: int) -> Iterator[np.ndarray]:
         _osmesa.OSMesaDestroyContext(ctx)
 
 
-def render_mesa(draw: DrawFn, width: int, height: int) -> np.ndarray:
-    """Render ``draw(OpenGL.GL, OpenGL.GLU)`` on a fresh OSMesa context.
+def render_mesa(draw: DrawFn, width: int, height: int, **config: bool) -> np.ndarray:
+    """Render ``draw(OpenGL.GL, OpenGL.GLU)`` on a fresh OSMesa context (`config`: the
+    framebuffer's depth / stencil / alpha, as :func:`_context`).
 
     Returns the colour buffer as a (height, width, 3) uint8 array, top row first.
     """
-    with _context(width, height) as buf:
+    with _context(width, height, **config) as buf:
         draw(_GL, _GLU)
         _GL.glFinish()
         return np.ascontiguousarray(np.asarray(buf)[::-1, :, :3]).copy()
@@ -132,8 +136,9 @@ class CallResult:
     value: Any
 
 
-def mesa_run(calls: Sequence[GLCall], width: int = 64, height: int = 64) -> list[CallResult]:
-    """Run the steps on one fresh OSMesa context with PyOpenGL error checking off.
+def mesa_run(calls: Sequence[GLCall], width: int = 64, height: int = 64, **config: bool) -> list[CallResult]:
+    """Run the steps on one fresh OSMesa context (`config` as :func:`_context`) with PyOpenGL
+    error checking off.
 
     Returns, per step, glGetError() after it and the step's return value (numpy
     arrays copied, so queries can be compared afterwards).
@@ -144,7 +149,7 @@ def mesa_run(calls: Sequence[GLCall], width: int = 64, height: int = 64) -> list
             "OpenGL.GL is first imported (tests/conftest.py does)"
         )
     results: list[CallResult] = []
-    with _context(width, height):
+    with _context(width, height, **config):
         while _GL.glGetError() != _GL.GL_NO_ERROR:
             pass
         for step in calls:

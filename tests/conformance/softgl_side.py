@@ -39,18 +39,19 @@ def _release(ctx: Any) -> None:
             return
 
 
-def _new_context(width: int, height: int) -> Any:
+def _new_context(width: int, height: int, **config: bool) -> Any:
     if _import_error is not None:
         raise RuntimeError(_import_error)
-    return softgl.Context(width, height)
+    return softgl.Context(width, height, **config)
 
 
-def render_softgl(draw: DrawFn, width: int, height: int) -> np.ndarray:
-    """Render ``draw(softgl.GL, softgl.GLU)`` on a fresh softgl.Context.
+def render_softgl(draw: DrawFn, width: int, height: int, **config: bool) -> np.ndarray:
+    """Render ``draw(softgl.GL, softgl.GLU)`` on a fresh softgl.Context (`config`: its
+    depth / stencil / alpha keywords).
 
     Returns a (height, width, 3) uint8 array, top row first.
     """
-    ctx = _new_context(width, height)
+    ctx = _new_context(width, height, **config)
     try:
         draw(_GL, _GLU)
         _GL.glFinish()
@@ -85,12 +86,13 @@ def softgl_feedback(draw: DrawFn, width: int, height: int) -> list[np.ndarray]:
         _release(ctx)
 
 
-def softgl_run(calls: Sequence[GLCall], width: int = 64, height: int = 64) -> list[CallResult]:
-    """Run the steps on a fresh softgl.Context with ``softgl.ERROR_CHECKING = False``.
+def softgl_run(calls: Sequence[GLCall], width: int = 64, height: int = 64, **config: bool) -> list[CallResult]:
+    """Run the steps on a fresh softgl.Context (`config`: its depth / stencil / alpha keywords)
+    with ``softgl.ERROR_CHECKING = False``.
 
     Returns, per step, glGetError() after it and the step's return value.
     """
-    ctx = _new_context(width, height)
+    ctx = _new_context(width, height, **config)
     saved = getattr(softgl, "ERROR_CHECKING", True)
     softgl.ERROR_CHECKING = False
     try:

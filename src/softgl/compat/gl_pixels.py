@@ -252,9 +252,9 @@ _DEPTH_TESTS = {
 
 
 def write_bitmap(color_buffer: np.ndarray, depth_buffer: np.ndarray, bits: np.ndarray,
-                 x0: int, y0: int, color: np.ndarray, depth: int, raster) -> None:
+                 x0: int, y0: int, color: np.ndarray, depth: int, raster, depth_test: bool) -> None:
     """Write a fragment for every set bit of bits (h, w) at window (x0 + i, y0 + j): colour
-    (4,) uint8 under the colour mask, through the depth test with 24-bit depth when enabled.
+    (4,) uint8 under the colour mask, through the depth test with 24-bit depth when depth_test.
     color_buffer (H, W, 4) uint8 and depth_buffer (H, W) uint32, row 0 at the bottom."""
     height, width = depth_buffer.shape
     h, w = bits.shape
@@ -266,7 +266,7 @@ def write_bitmap(color_buffer: np.ndarray, depth_buffer: np.ndarray, bits: np.nd
     cover = bits[j0:j1, i0:i1]
     ys = slice(y0 + j0, y0 + j1)
     xs = slice(x0 + i0, x0 + i1)
-    if raster.depth_test:
+    if depth_test:
         stored = depth_buffer[ys, xs]
         cover = cover & _DEPTH_TESTS[raster.depth_func](np.uint32(depth), stored)
         if raster.depth_mask:
@@ -302,7 +302,7 @@ def _draw_bitmap(ctx, width, height, xorig, yorig, xmove, ymove, bits_of) -> Non
             x0, y0 = int(np.floor(x)), int(np.floor(y))
             fb = ctx.framebuffer
             write_bitmap(fb.color, fb.depth, bits_of(), x0, y0, bitmap_color(rp.color),
-                         bitmap_depth(rp.position[2]), ctx.state.raster)
+                         bitmap_depth(rp.position[2]), ctx.state.raster, fb.tests_depth(ctx.state.raster.depth_test))
         rp.position = rp.position.copy()
         rp.position[0] += f32(xmove)
         rp.position[1] += f32(ymove)

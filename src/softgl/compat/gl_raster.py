@@ -6,7 +6,7 @@ import numpy as np
 
 from ..state import defaults as D
 from . import core, errors
-from .core import command, invalid_enum, invalid_value, lookup
+from .core import command, invalid_enum, invalid_operation, invalid_value, lookup
 from .enums import CONSTANTS as C
 from .enums import table
 from .gl_lighting import LIGHTS, update_color_material
@@ -199,6 +199,12 @@ def glClearDepth(ctx, depth):
 glClearDepthf = command(glClearDepth.__wrapped_command__)
 glClearDepthf.__name__ = "glClearDepthf"
 
+@command
+def glClearStencil(ctx, s):
+    # Stored as given (Mesa reads back 261 and -1); glClear masks it to the buffer's bits.
+    ctx.state.raster.clear_stencil = int(s)
+
+
 _CLEAR_BITS = {"color": int(C["GL_COLOR_BUFFER_BIT"]), "depth": int(C["GL_DEPTH_BUFFER_BIT"]),
                "stencil": int(C["GL_STENCIL_BUFFER_BIT"]), "accum": int(C["GL_ACCUM_BUFFER_BIT"])}
 _ALL_CLEAR_BITS = sum(_CLEAR_BITS.values())
@@ -211,13 +217,14 @@ def glClear(ctx, mask):
         raise invalid_value("unknown bits in the clear mask")
     raster = ctx.state.raster
     ctx.framebuffer.clear(bool(mask & _CLEAR_BITS["color"]), bool(mask & _CLEAR_BITS["depth"]),
-                          raster.clear_color, raster.clear_depth, raster.color_mask, raster.depth_mask)
+                          raster.clear_color, raster.clear_depth, raster.color_mask, raster.depth_mask,
+                          bool(mask & _CLEAR_BITS["stencil"]), raster.clear_stencil)
 
 
 # --- read-back ---------------------------------------------------------------------------
 
 _READ_FORMATS = table(RGB=3, RGBA=4, RED=1, GREEN=1, BLUE=1, ALPHA=1, LUMINANCE=1,
-                      DEPTH_COMPONENT=1, BGR=3, BGRA=4)
+                      DEPTH_COMPONENT=1, STENCIL_INDEX=1, BGR=3, BGRA=4)
 _READ_TYPES = {int(C["GL_UNSIGNED_BYTE"]): np.uint8, int(C["GL_FLOAT"]): np.float32,
                int(C["GL_DOUBLE"]): np.float64, int(C["GL_UNSIGNED_SHORT"]): np.uint16,
                int(C["GL_UNSIGNED_INT"]): np.uint32, int(C["GL_INT"]): np.int32,
@@ -228,6 +235,8 @@ def _read_components(ctx, fmt: int, x, y, w, h) -> np.ndarray:
     """(h, w, channels) floats in [0, 1], bottom row first."""
     if fmt == C["GL_DEPTH_COMPONENT"]:
         return ctx.framebuffer.read_depth(x, y, w, h)[..., None]
+    if fmt == C["GL_STENCIL_INDEX"]:
+        return ctx.framebuffer.read_stencil(x, y, w, h)[..., None].astype(np.float64)
     rgba = ctx.framebuffer.read_rgba(x, y, w, h).astype(np.float64) / 255.0
     pick = {C["GL_RGB"]: [0, 1, 2], C["GL_RGBA"]: [0, 1, 2, 3], C["GL_BGR"]: [2, 1, 0],
             C["GL_BGRA"]: [2, 1, 0, 3], C["GL_RED"]: [0], C["GL_GREEN"]: [1], C["GL_BLUE"]: [2],
@@ -244,11 +253,19 @@ def glReadPixels(ctx, x, y, width, height, format, type, pixels=None):
         raise invalid_value("negative size")
     channels = lookup(_READ_FORMATS, format, "bad pixel format")
     dtype = lookup(_READ_TYPES, type, "bad pixel type")
+    fb = ctx.framebuffer
+    if (int(format) == C["GL_DEPTH_COMPONENT"] and not fb.depth_bits) or \
+            (int(format) == C["GL_STENCIL_INDEX"] and not fb.stencil_bits):
+        raise invalid_operation("no depth / stencil buffer to read (section 4.3.2)")
     if dtype == np.uint8 and int(format) in (C["GL_RGBA"], C["GL_RGB"]):
         # The common case straight from the RGBA8 buffer, no float round trip.
         rgba = ctx.framebuffer.read_rgba(int(x), int(y), width, height)
         return (rgba if channels == 4 else np.ascontiguousarray(rgba[..., :3])).tobytes()
     values = _read_components(ctx, int(format), int(x), int(y), width, height)
+    if int(format) == C["GL_STENCIL_INDEX"]:
+        # Indices are not normalised (section 4.3.2): 5 reads as 5 in every type.
+        out = values.astype(dtype)
+        return out.tobytes() if dtype == np.uint8 else np.ascontiguousarray(out).reshape(width, height)
     if dtype == np.uint8:
         # PyOpenGL returns unsigned bytes as a bytes string, rows bottom first.
         return np.floor(values * 255.0 + 0.5).astype(np.uint8).tobytes()

@@ -4,7 +4,7 @@ from __future__ import annotations
 from typing import Any
 
 from .constants import *  # noqa: F401,F403
-from .constants import _DEPTH_BITS, _SCREEN_SIZE, _SCREEN_SIZE_MM
+from .constants import _SCREEN_SIZE, _SCREEN_SIZE_MM
 from .state import _Window, _gl, _state, _warn
 # --------------------------------------------------------------------------- queries
 
@@ -64,8 +64,9 @@ def glutGet(query: int) -> int:
 
 
 def _window_query(win: _Window, q: int) -> int:
-    """glutGet's per-window answers for softgl's RGBA8 + depth framebuffer."""
-    alpha = 8 if win.mode & GLUT_ALPHA else 0
+    """glutGet's per-window answers: the buffers of the window's framebuffer (its display mode)."""
+    fb = win.ctx.framebuffer
+    alpha = fb.alpha_bits
     if q == GLUT_WINDOW_X:
         return win.x
     if q == GLUT_WINDOW_Y:
@@ -85,10 +86,12 @@ def _window_query(win: _Window, q: int) -> int:
     if q == GLUT_WINDOW_BUFFER_SIZE:
         return 24 + alpha
     if q == GLUT_WINDOW_DEPTH_SIZE:
-        return _DEPTH_BITS if win.mode & GLUT_DEPTH else 0
+        return fb.depth_bits
+    if q == GLUT_WINDOW_STENCIL_SIZE:
+        return fb.stencil_bits
     if q == GLUT_WINDOW_CURSOR:
         return win.cursor
-    return 0  # stencil, accum, stereo, samples, parent, children, colormap, borders, format id
+    return 0  # accum, stereo, samples, parent, children, colormap, borders, format id
 
 
 _WINDOW_QUERIES = {

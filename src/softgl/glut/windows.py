@@ -142,7 +142,11 @@ def glutCreateWindow(title: Any) -> int:
     width, height = _state.init_size
     if width <= 0 or height <= 0:
         width, height = _DEFAULT_WINDOW_SIZE
-    ctx = softgl.Context(width, height)
+    mode = _state.display_mode
+    # The framebuffer has exactly the buffers the display mode asks for, as freeglut's visual
+    # on Mesa: no GLUT_DEPTH, no depth buffer (the depth test then always passes).
+    ctx = softgl.Context(width, height, depth=bool(mode & GLUT_DEPTH), stencil=bool(mode & GLUT_STENCIL),
+                         alpha=bool(mode & GLUT_ALPHA), double_buffered=bool(mode & GLUT_DOUBLE))
     wid = _state.next_window_id
     _state.next_window_id += 1
     win = _Window(wid, _as_str(title), (width, height), _state.init_pos, _state.display_mode, ctx)

@@ -240,7 +240,7 @@ def draw_triangles(state: GLState, framebuffer: Framebuffer, batch: VertexBatch)
     face_columns = 8 if _has_secondary(state) else 4
     raster_indexed(window, codes, per_vertex, corners, provoking, flat, face_columns if two_sided else -1,
                    raster.front_face_ccw, _cull_code(raster),
-                   framebuffer.color, framebuffer.depth, bool(raster.depth_test),
+                   framebuffer.color, framebuffer.depth, framebuffer.tests_depth(raster.depth_test),
                    DEPTH_FUNCS.index(raster.depth_func), bool(raster.depth_mask),
                    np.array(raster.color_mask, np.bool_), bands=raster_bands(len(corners), framebuffer),
                    pieces=pieces, secondary=face_columns == 8)
@@ -363,7 +363,7 @@ def draw_polygon_mode(state: GLState, framebuffer: Framebuffer, batch: VertexBat
     window, var, edge_out, front = window[keep], var[keep], edge_out[keep], front[keep]
     colours = select_faces(var, front, 8 if two_sided else -1, 8)
     prims = polygon_edges(window, colours, edge_out, front, raster.polygon_mode_front, raster.polygon_mode_back)
-    buffers = (framebuffer.color, framebuffer.depth, bool(raster.depth_test),
+    buffers = (framebuffer.color, framebuffer.depth, framebuffer.tests_depth(raster.depth_test),
                DEPTH_FUNCS.index(raster.depth_func), bool(raster.depth_mask),
                np.array(raster.color_mask, np.bool_))
     for mode, tris, sl in mode_runs(prims):
@@ -402,7 +402,7 @@ def _draw_batch(state: GLState, framebuffer: Framebuffer, batch: VertexBatch) ->
             draw = raster_lines
         if render and len(prims.window):
             draw(prims.window, prims.varyings, framebuffer.color, framebuffer.depth,
-                 bool(raster.depth_test), DEPTH_FUNCS.index(raster.depth_func),
+                 framebuffer.tests_depth(raster.depth_test), DEPTH_FUNCS.index(raster.depth_func),
                  bool(raster.depth_mask), np.array(raster.color_mask, np.bool_))
         return [] if render else [prims]
     if render and _uses_polygon_mode(state):

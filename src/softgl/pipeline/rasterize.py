@@ -83,7 +83,7 @@ def rasterize(triangles: ScreenTriangles, framebuffer, raster: RasterState) -> N
     # take pipeline/draw.draw_triangles, which uses raster_bands.
     raster_triangles(triangles.window, triangles.varyings.astype(np.float64, copy=False),
                      framebuffer.color, framebuffer.depth,
-                     bool(raster.depth_test), DEPTH_FUNCS.index(raster.depth_func),
+                     framebuffer.tests_depth(raster.depth_test), DEPTH_FUNCS.index(raster.depth_func),
                      bool(raster.depth_mask), np.array(raster.color_mask, np.uint8))
 
 
@@ -98,7 +98,7 @@ def rasterize_phong(triangles: PhongTriangles, framebuffer, state) -> None:
     raster = state.raster
     front = triangles.front if state.light_model.two_side else np.ones(len(triangles.front), bool)
     raster_phong(triangles.window, triangles.varyings, front, framebuffer.color, framebuffer.depth,
-                 bool(raster.depth_test), DEPTH_FUNCS.index(raster.depth_func),
+                 framebuffer.tests_depth(raster.depth_test), DEPTH_FUNCS.index(raster.depth_func),
                  bool(raster.depth_mask), np.array(raster.color_mask, np.uint8),
                  pack_lights(state.lights), pack_materials(state.front_material, state.back_material),
                  pack_tracked(state.color_material), pack_model(state.light_model),

@@ -22,6 +22,7 @@ class RasterState:
     color_mask: tuple[bool, bool, bool, bool] = D.COLOR_WRITEMASK
     clear_color: tuple[float, float, float, float] = D.COLOR_CLEAR_VALUE
     clear_depth: float = D.DEPTH_CLEAR_VALUE
+    clear_stencil: int = 0  # glClearStencil, as given
     cull_face: bool = False
     cull_face_mode: str = D.CULL_FACE_MODE
     front_face_ccw: bool = D.FRONT_FACE_CCW
