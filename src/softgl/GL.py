@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from ._gl_names import COMMANDS as _COMMANDS
 from .compat import gl_attrib as _gl_attrib
+from .compat import gl_convenience as _gl_convenience
 from .compat import gl_feedback as _gl_feedback
 from .compat import gl_get as _gl_get
 from .compat import gl_lighting as _gl_lighting
@@ -22,18 +23,9 @@ from .compat.errors import Error, GLError, NoContextError, NullFunctionError  # 
 
 globals().update(_CONSTANTS)
 
-_modules = (_gl_attrib, _gl_feedback, _gl_lighting, _gl_lists, _gl_matrix, _gl_pixels, _gl_raster, _gl_vertex, _gl_get)
+_modules = (_gl_attrib, _gl_convenience, _gl_feedback, _gl_lighting, _gl_lists, _gl_matrix, _gl_pixels, _gl_raster, _gl_vertex, _gl_get)
 for _module in _modules:
     globals().update({name: getattr(_module, name) for name in _module.__all__})
-
-
-def glColor(*args):
-    """PyOpenGL's glColor: three or four float components, or one sequence of them."""
-    if len(args) == 1:
-        args = tuple(args[0])
-    if len(args) == 3:
-        return glColor3d(*args)  # noqa: F821 (generated in gl_vertex)
-    return glColor4d(*args)  # noqa: F821
 
 
 # PyOpenGL's convenience aliases.

@@ -4,6 +4,7 @@ PyOpenGL-style GLError exceptions or, with softgl.ERROR_CHECKING off, the GL err
 from __future__ import annotations
 
 import functools
+import inspect
 
 from . import errors
 from .errors import GLError, NoContextError, Signal
@@ -40,10 +41,12 @@ def fail(ctx, code: int, operation, args, why: str = ""):
     glEnd raises it (see raise_deferred)."""
     if _error_checking() and not ctx.checks_suspended:
         description = errors.DESCRIPTIONS.get(code)
+        # from None: the Signal that carried the error is softgl's business, not the caller's.
         raise GLError(err=code, baseOperation=operation, cArguments=tuple(args), pyArgs=tuple(args),
-                      description=description)
+                      description=description, reason=why) from None
     if ctx.error == errors.NO_ERROR:
         ctx.error = code
+        ctx.error_reason = why
     return None
 
 
@@ -52,7 +55,7 @@ def raise_deferred(ctx, operation) -> None:
     if _error_checking() and ctx.error != errors.NO_ERROR:
         code, ctx.error = ctx.error, errors.NO_ERROR
         raise GLError(err=code, baseOperation=operation, cArguments=(), pyArgs=(),
-                      description=errors.DESCRIPTIONS.get(code))
+                      description=errors.DESCRIPTIONS.get(code), reason=getattr(ctx, "error_reason", ""))
 
 
 # GL 2.1 section 5.4: commands executed immediately even while a display list is compiled.
@@ -78,19 +81,35 @@ def record_in_list(ctx, function, args) -> bool:
     return not target.execute
 
 
-def command(func=None, *, inside_begin_end: bool = False, error_result=None, flushes: bool = True):
+def positional_limit(f, skip: int = 0):
+    """How many positional arguments `f` takes after its first `skip` (None: any number)."""
+    params = list(inspect.signature(f).parameters.values())[skip:]
+    if any(p.kind is p.VAR_POSITIONAL for p in params):
+        return None
+    return sum(p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD) for p in params)
+
+
+def command(func=None, *, inside_begin_end: bool = False, error_result=None, flushes: bool = True,
+            extra_arguments: bool = True):
     """Wrap `func(ctx, *args)` as the GL command `func.__name__(*args)`.
 
     GL 2.1 section 2.6.3: only a few commands may run between glBegin and glEnd; any other is
     an INVALID_OPERATION and is ignored. Outside glBegin/glEnd a command first draws the
     queued immediate-mode batches (Context.submit), so state changes apply in order. Between
     glNewList and glEndList a command is recorded into the list (section 5.4).
+
+    Like PyOpenGL's ctypes entry points (C calls take surplus arguments), a command ignores
+    arguments past its last one; extra_arguments=False for those PyOpenGL writes in Python,
+    which do not.
     """
     def wrap(f):
         compiled = f.__name__ not in NOT_COMPILED
+        limit = positional_limit(f, skip=1) if extra_arguments else None
 
         @functools.wraps(f)
         def gl_command(*args):
+            if limit is not None and len(args) > limit:
+                args = args[:limit]
             ctx = _current if _current is not None else current()
             if compiled and ctx.compiling_list is not None and record_in_list(ctx, gl_command, args):
                 return error_result

@@ -30,7 +30,7 @@ class GLError(Error):
     """A GL error raised by a command, with the fields of PyOpenGL's OpenGL.error.GLError."""
 
     def __init__(self, err=None, result=None, cArguments=None, baseOperation=None, pyArgs=None,
-                 cArgs=None, description=None):
+                 cArgs=None, description=None, reason=""):
         self.err = err
         self.result = result
         self.cArguments = cArguments
@@ -38,11 +38,14 @@ class GLError(Error):
         self.pyArgs = pyArgs
         self.cArgs = cArgs
         self.description = description if description is not None else DESCRIPTIONS.get(err)
+        # softgl's own addition: why the command failed ("GL_SHININESS must be in [0, 128]").
+        self.reason = reason
         super().__init__(err, result, cArguments, baseOperation)
 
     def __str__(self) -> str:
         name = getattr(self.baseOperation, "__name__", self.baseOperation)
-        return (f"GLError(\n\terr = {self.err},\n\tdescription = {self.description!r},\n"
+        reason = f"\treason = {self.reason},\n" if self.reason else ""
+        return (f"GLError(\n\terr = {self.err},\n\tdescription = {self.description!r},\n{reason}"
                 f"\tbaseOperation = {name},\n\tcArguments = {self.cArguments!r}\n)")
 
 

@@ -27,7 +27,7 @@ class Vertex:
         return f"Vertex(vertex={self.vertex!r}, color={self.color!r})"
 
 
-@command(error_result=None)
+@command(error_result=None, extra_arguments=False)   # PyOpenGL's is Python: no surplus arguments
 def glFeedbackBuffer(ctx, size, type, buffer=None):
     size = int(size)
     if size < 0:
@@ -109,7 +109,7 @@ def _parse_feedback(values: list[float], kind: str) -> list:
     return out
 
 
-@command(error_result=0)
+@command(error_result=0, extra_arguments=False)
 def glRenderMode(ctx, mode):
     """Section 5.3. Leaving feedback mode returns PyOpenGL's parsed records (a list of
     (GL_POLYGON_TOKEN, Vertex, ...) tuples) and fills the glFeedbackBuffer array."""

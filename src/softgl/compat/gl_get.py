@@ -108,6 +108,9 @@ _GETTERS = {
     "GL_COLOR_ARRAY_SIZE": _client("color", "size"),
     "GL_COLOR_ARRAY_TYPE": _client("color", "type"),
     "GL_COLOR_ARRAY_STRIDE": _client("color", "stride"),
+    "GL_TEXTURE_COORD_ARRAY_SIZE": _client("texture_coord", "size"),
+    "GL_TEXTURE_COORD_ARRAY_TYPE": _client("texture_coord", "type"),
+    "GL_TEXTURE_COORD_ARRAY_STRIDE": _client("texture_coord", "stride"),
     "GL_LIST_INDEX": lambda ctx: (ctx.compiling_list.name if ctx.compiling_list else 0, "int"),
     "GL_LIST_MODE": lambda ctx: ((C["GL_COMPILE_AND_EXECUTE"] if ctx.compiling_list.execute else C["GL_COMPILE"])
                                  if ctx.compiling_list else 0, "enum"),

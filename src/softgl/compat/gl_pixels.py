@@ -105,13 +105,23 @@ def set_window_pos(ctx, x: float, y: float, z: float) -> None:
 _SUFFIXES = ("d", "f", "i", "s")
 
 
+def _coordinates(name: str, args, size: int, vector_form: bool):
+    """The coordinates of a glRasterPos / glWindowPos call. Arguments past the last are ignored,
+    as PyOpenGL's ctypes entry points ignore them; None is no number (ctypes refuses it)."""
+    needed = 1 if vector_form else size
+    if len(args) < needed:
+        raise TypeError(f"{name} takes {needed} argument{'s' if needed > 1 else ''}, got {len(args)}")
+    args = args[:needed]
+    if any(a is None for a in args):
+        raise TypeError(f"{name}: coordinates must be numbers, got None")
+    return vector(args[0], size) if vector_form else vector(args, size)
+
+
 def _raster_pos_command(size: int, suffix: str, vector_form: bool):
     name = f"glRasterPos{size}{suffix}{'v' if vector_form else ''}"
 
     def raster_pos(ctx, *args):
-        values = vector(args[0], size) if vector_form else vector(args, size)
-        if not vector_form and len(args) != size:
-            raise TypeError(f"{name} takes {size} arguments, got {len(args)}")
+        values = _coordinates(name, args, size, vector_form)
         obj = np.array([0.0, 0.0, 0.0, 1.0])
         obj[:size] = values
         set_raster_pos(ctx, obj)
@@ -124,9 +134,7 @@ def _window_pos_command(size: int, suffix: str, vector_form: bool):
     name = f"glWindowPos{size}{suffix}{'v' if vector_form else ''}"
 
     def window_pos(ctx, *args):
-        values = vector(args[0], size) if vector_form else vector(args, size)
-        if not vector_form and len(args) != size:
-            raise TypeError(f"{name} takes {size} arguments, got {len(args)}")
+        values = _coordinates(name, args, size, vector_form)
         set_window_pos(ctx, values[0], values[1], values[2] if size == 3 else 0.0)
 
     window_pos.__name__ = window_pos.__qualname__ = name
@@ -324,7 +332,7 @@ _bitmap_command = command(_bitmap)
 _unpacked_bitmap_command = command(_unpacked_bitmap)
 
 
-def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap=None):
+def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap, *_ignored):
     """glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap): section 3.7. bitmap is
     bytes-like, a numpy / ctypes array or None; rows as the GL_UNPACK_* modes say."""
     ctx = core.current()

@@ -225,8 +225,9 @@ def glClear(ctx, mask):
 
 _READ_FORMATS = table(RGB=3, RGBA=4, RED=1, GREEN=1, BLUE=1, ALPHA=1, LUMINANCE=1,
                       DEPTH_COMPONENT=1, STENCIL_INDEX=1, BGR=3, BGRA=4)
+# Table 3.5 (no GL_DOUBLE: INVALID_ENUM, as Mesa).
 _READ_TYPES = {int(C["GL_UNSIGNED_BYTE"]): np.uint8, int(C["GL_FLOAT"]): np.float32,
-               int(C["GL_DOUBLE"]): np.float64, int(C["GL_UNSIGNED_SHORT"]): np.uint16,
+               int(C["GL_UNSIGNED_SHORT"]): np.uint16,
                int(C["GL_UNSIGNED_INT"]): np.uint32, int(C["GL_INT"]): np.int32,
                int(C["GL_SHORT"]): np.int16, int(C["GL_BYTE"]): np.int8}
 
@@ -246,8 +247,19 @@ def _read_components(ctx, fmt: int, x, y, w, h) -> np.ndarray:
     return rgba[..., pick[fmt]]
 
 
-@command
-def glReadPixels(ctx, x, y, width, height, format, type, pixels=None):
+@command(extra_arguments=False)   # PyOpenGL's is Python: no surplus arguments
+def glReadPixels(ctx, x, y, width, height, format, type, pixels=None, outputType=bytes):
+    """Section 4.3.2. As PyOpenGL: unsigned bytes come back as bytes unless outputType is not
+    bytes, then as an array shaped (width, height, channels) like every other type."""
+    data = _read_pixels(ctx, x, y, width, height, format, type)
+    if outputType is not bytes and isinstance(data, bytes):
+        channels = lookup(_READ_FORMATS, format)
+        shape = (int(width), int(height)) + ((channels,) if channels > 1 else ())
+        return np.frombuffer(data, np.uint8).reshape(shape).copy()
+    return data
+
+
+def _read_pixels(ctx, x, y, width, height, format, type):
     width, height = int(width), int(height)
     if width < 0 or height < 0:
         raise invalid_value("negative size")
@@ -291,7 +303,7 @@ def glFinish(ctx):
         ctx.present_hook("finish")
 
 
-def glGetError():
+def glGetError(*_ignored):
     """Return and clear the error flag (section 2.5). Inside glBegin/glEnd it is itself an error."""
     ctx = core.current()
     if ctx.in_begin_end:

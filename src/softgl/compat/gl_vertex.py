@@ -160,12 +160,16 @@ def _set_edge_flag(flag: bool):
         recorder.slow = True
 
 
-def glEdgeFlag(flag):
-    """Section 2.6.2: whether the following vertices start boundary edges (polygon mode)."""
+# Like PyOpenGL's ctypes entry points, the per-vertex commands ignore surplus trailing
+# arguments (glColor3f(r, g, b, a) is glColor3f(r, g, b)): hence the *_ignored below.
+
+def glEdgeFlag(flag, *_ignored):
+    """glEdgeFlag(flag): GL 2.1 section 2.6.2, whether the following vertices start boundary edges."""
     _set_edge_flag(bool(flag))
 
 
-def glEdgeFlagv(flag):
+def glEdgeFlagv(flag, *_ignored):
+    """glEdgeFlagv(flag): GL 2.1 section 2.6.2, the edge flag from a one-element array."""
     _set_edge_flag(bool(vector(flag, 1)[0]))
 
 
@@ -191,17 +195,17 @@ def _to_float(suffix: str):
 def _make_vertex(n: int, suffix: str, vector_form: bool):
     pad = {2: (0.0, 1.0), 3: (1.0,), 4: ()}[n]
     if vector_form:
-        def f(v):
+        def f(v, *_ignored):
             values = tuple(vector(v, n))
             _vertex(*(values + pad), n)
     elif n == 3:
-        def f(x, y, z):
+        def f(x, y, z, *_ignored):
             _vertex(x, y, z, 1.0, 3)
     elif n == 2:
-        def f(x, y):
+        def f(x, y, *_ignored):
             _vertex(x, y, 0.0, 1.0, 2)
     else:
-        def f(x, y, z, w):
+        def f(x, y, z, w, *_ignored):
             _vertex(x, y, z, w, 4)
     return _named(f, f"glVertex{n}{suffix}{'v' if vector_form else ''}")
 
@@ -209,13 +213,13 @@ def _make_vertex(n: int, suffix: str, vector_form: bool):
 def _make_normal(suffix: str, vector_form: bool):
     convert = _to_float(suffix)
     if vector_form:
-        def f(v):
+        def f(v, *_ignored):
             _set_normal(convert(vector(v, 3)))
     elif suffix in ("f", "d"):
-        def f(nx, ny, nz):
+        def f(nx, ny, nz, *_ignored):
             _set_normal((float(nx), float(ny), float(nz)))
     else:
-        def f(nx, ny, nz):
+        def f(nx, ny, nz, *_ignored):
             _set_normal(convert((nx, ny, nz)))
     return _named(f, f"glNormal3{suffix}{'v' if vector_form else ''}")
 
@@ -223,14 +227,14 @@ def _make_normal(suffix: str, vector_form: bool):
 def _make_color(n: int, suffix: str, vector_form: bool):
     convert = _to_float(suffix)
     if vector_form:
-        def f(v):
+        def f(v, *_ignored):
             c = convert(vector(v, n))
             _set_color(c if n == 4 else c + (1.0,))
     elif n == 3:
-        def f(red, green, blue):
+        def f(red, green, blue, *_ignored):
             _set_color(convert((red, green, blue)) + (1.0,))
     else:
-        def f(red, green, blue, alpha):
+        def f(red, green, blue, alpha, *_ignored):
             _set_color(convert((red, green, blue, alpha)))
     return _named(f, f"glColor{n}{suffix}{'v' if vector_form else ''}")
 
@@ -253,7 +257,7 @@ for _suffix in ("b", "d", "f", "i", "s", "ub", "ui", "us"):
 globals().update(_generated)
 
 
-def glVertex3f(x, y, z):
+def glVertex3f(x, y, z, *_ignored):
     # The hottest call of immediate mode: the common case inline, everything else (display
     # lists, edge flags, the first vertex of a batch) through _vertex. Coordinates are
     # converted, and checked, all at once at glEnd.
@@ -267,7 +271,7 @@ def glVertex3f(x, y, z):
     recorder.colors.extend(state.current_color)
 
 
-def glNormal3f(nx, ny, nz):
+def glNormal3f(nx, ny, nz, *_ignored):
     ctx = core._current or core.current()
     if ctx.compiling_list is not None:
         return _set_normal((float(nx), float(ny), float(nz)))
@@ -366,26 +370,36 @@ def glTexCoordPointer(ctx, size, type, stride, pointer):
 
 
 def _typed_pointer(kind: str, gl_type_name: str):
-    """PyOpenGL's glVertexPointerf(array) & co: the size is the array's last dimension."""
-    gl_type = C[gl_type_name]
+    """PyOpenGL's glVertexPointerf(array) & co: the size is the array's last dimension (a flat
+    array: 2 texture coordinates, else 3)."""
+    # As PyOpenGL's: glVertexPointerb passes its bytes as GL_INT (GL has no byte vertices).
+    gl_type = C["GL_INT"] if (kind, gl_type_name) == ("Vertex", "GL_BYTE") else C[gl_type_name]
+    dtype = GL_TYPES[int(gl_type)][0]
 
-    def f(pointer):
-        arr = np.asarray(pointer)
-        size = arr.shape[-1] if arr.ndim > 1 else (3 if kind != "vertex" else 3)
-        if kind == "vertex":
+    def f(pointer, *_ignored):
+        arr = np.asarray(pointer, dtype=dtype)
+        size = arr.shape[-1] if arr.ndim > 1 else (2 if kind == "TexCoord" else 3)
+        if kind == "Vertex":
             glVertexPointer(size, gl_type, 0, arr)
-        elif kind == "normal":
+        elif kind == "Normal":
             glNormalPointer(gl_type, 0, arr)
-        else:
+        elif kind == "Color":
             glColorPointer(size, gl_type, 0, arr)
+        else:
+            glTexCoordPointer(size, gl_type, 0, arr)
+        return arr   # PyOpenGL returns the array it converted
     suffix = {"GL_FLOAT": "f", "GL_DOUBLE": "d", "GL_INT": "i", "GL_SHORT": "s", "GL_BYTE": "b",
-              "GL_UNSIGNED_BYTE": "ub"}[gl_type_name]
-    return _named(f, f"gl{kind.capitalize()}Pointer{suffix}")
+              "GL_UNSIGNED_BYTE": "ub", "GL_UNSIGNED_INT": "ui", "GL_UNSIGNED_SHORT": "us"}[gl_type_name]
+    return _named(f, f"gl{kind}Pointer{suffix}")
 
 
-for _kind, _types in (("vertex", ("GL_FLOAT", "GL_DOUBLE", "GL_INT", "GL_SHORT")),
-                      ("normal", ("GL_FLOAT", "GL_DOUBLE", "GL_INT", "GL_SHORT", "GL_BYTE")),
-                      ("color", ("GL_FLOAT", "GL_DOUBLE", "GL_INT", "GL_SHORT", "GL_BYTE", "GL_UNSIGNED_BYTE"))):
+# PyOpenGL's typed pointer functions (OpenGL/GL/pointers.py), each type it defines, including
+# those the command then refuses (glVertexPointerb: GL_BYTE is no vertex type, INVALID_ENUM).
+for _kind, _types in (("Vertex", ("GL_FLOAT", "GL_DOUBLE", "GL_INT", "GL_SHORT", "GL_BYTE")),
+                      ("Normal", ("GL_FLOAT", "GL_DOUBLE", "GL_INT", "GL_SHORT", "GL_BYTE")),
+                      ("Color", ("GL_FLOAT", "GL_DOUBLE", "GL_INT", "GL_SHORT", "GL_BYTE", "GL_UNSIGNED_BYTE",
+                                 "GL_UNSIGNED_INT", "GL_UNSIGNED_SHORT")),
+                      ("TexCoord", ("GL_FLOAT", "GL_DOUBLE", "GL_INT", "GL_SHORT", "GL_BYTE"))):
     for _t in _types:
         _f = _typed_pointer(_kind, _t)
         _generated[_f.__name__] = _f
@@ -404,12 +418,7 @@ def glDisableClientState(ctx, cap):
 
 def _client_state(ctx, cap, enabled: bool) -> None:
     name = lookup(CLIENT_STATES, cap, "bad client state")
-    client = ctx.state.client
-    if hasattr(client, name):
-        getattr(client, name).enabled = enabled
-    else:
-        ctx.other_client_states = getattr(ctx, "other_client_states", set())
-        (ctx.other_client_states.add if enabled else ctx.other_client_states.discard)(name)
+    getattr(ctx.state.client, name).enabled = enabled
 
 
 def _array_batch(ctx, mode: str, first: int, count: int, elements: np.ndarray | None) -> VertexBatch | None:
@@ -505,7 +514,7 @@ def glDrawElements(ctx, mode, count, type, indices):
 def _draw_elements_typed(gl_type_name: str, suffix: str):
     gl_type = C[gl_type_name]
 
-    def f(mode, indices):
+    def f(mode, indices, *_ignored):
         arr = np.asarray(indices).ravel()
         glDrawElements(mode, arr.size, gl_type, arr)
     return _named(f, f"glDrawElements{suffix}")
@@ -545,11 +554,11 @@ def _make_rect(suffix: str, vector_form: bool):
             _vertex(x, y, 0.0, 1.0, 2)
         glEnd()
     if vector_form:
-        def f(v1, v2):
+        def f(v1, v2, *_ignored):
             a, b = vector(v1, 2), vector(v2, 2)
             rect(a[0], a[1], b[0], b[1])
     else:
-        def f(x1, y1, x2, y2):
+        def f(x1, y1, x2, y2, *_ignored):
             rect(x1, y1, x2, y2)
     return _named(f, f"glRect{suffix}{'v' if vector_form else ''}")
 
