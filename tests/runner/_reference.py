@@ -45,6 +45,13 @@ _KINDS = ("Display", "Reshape", "Keyboard", "KeyboardUp", "Special", "SpecialUp"
           "PassiveMotion", "Visibility", "WindowStatus", "Entry", "MouseWheel", "Close", "WMClose")
 
 
+class FrameLimit(SystemExit):
+    """--frames reached and the program presents more without returning to the loop (as softgl's)."""
+
+    def __init__(self) -> None:
+        super().__init__(0)
+
+
 class Win:
     def __init__(self, wid: int, mode: int, width: int, height: int) -> None:
         self.id, self.mode, self.width, self.height = wid, mode, width, height
@@ -76,6 +83,8 @@ class Harness:
 
     # --------------------------------------------------------------- presentation
     def read(self, buffer: int) -> None:
+        if len(self.images) >= self.limit:
+            raise FrameLimit()  # one frame more without returning to the loop: the run is over
         win = self.windows[self.real["glutGetWindow"]()]
         align = GL.glGetIntegerv(GL.GL_PACK_ALIGNMENT)
         previous = GL.glGetIntegerv(GL.GL_READ_BUFFER)
@@ -98,25 +107,22 @@ class Harness:
     def glFlush(self) -> None:
         self.real_flush()
         win = self.current()
-        if self.running and win is not None and not win.double:
+        if win is not None and not win.double:
             self.read(GL.GL_FRONT)
 
     def glFinish(self) -> None:
         self.real_finish()
         win = self.current()
-        if self.running and win is not None and not win.double:
+        if win is not None and not win.double:
             self.read(GL.GL_FRONT)
 
     def glutSwapBuffers(self) -> None:
         win = self.current()
         if win is not None and win.double:
-            if self.running:
-                self.read(GL.GL_BACK)
+            self.read(GL.GL_BACK)
             self.real["glutSwapBuffers"]()
         else:
             self.glFlush()  # freeglut's glutSwapBuffers flushes a single-buffered window
-
-    running = False
 
     # --------------------------------------------------------------- registration
     def register(self, kind: str):
@@ -144,6 +150,13 @@ class Harness:
         self.windows[wid] = Win(wid, self.mode, w, h)
         self.real["glutDisplayFunc"](self._exposed)  # freeglut needs one; the program's is called by us
         self.real["glutReshapeFunc"](lambda w, h: None)  # and must not touch the viewport behind our back
+        # map it now: freeglut draws nothing of ours, it only has to get the window on screen
+        self.exposed = False
+        deadline = time.monotonic() + 5.0
+        while not self.exposed and time.monotonic() < deadline:
+            self.real["glutMainLoopEvent"]()
+            _real_sleep(0.005)
+        self.real["glutSetWindow"](wid)
         return wid
 
     exposed = False
@@ -222,13 +235,8 @@ class Harness:
         return bool(self.idle or self.events or any(w.redisplay or w.needs_reshape for w in self.windows.values()))
 
     def glutMainLoop(self) -> None:
-        # map the windows: freeglut draws nothing of ours, it only has to get them on screen
-        deadline = time.monotonic() + 5.0
-        while not self.exposed and time.monotonic() < deadline:
-            self.real["glutMainLoopEvent"]()
-            _real_sleep(0.005)
-        self.queue(1)
-        self.running = True
+        self.queue(self.clock.frames + 1)
+        self.leave = False
         try:
             while not self.leave and self.windows:
                 self.iterate()
@@ -238,16 +246,23 @@ class Harness:
                     if not self.timers:
                         break
                     self.glut_ms = max(self.glut_ms, self.timers[0][0])
+        except FrameLimit:
+            raise
         except SystemExit:
             pass
-        finally:
-            self.running = False
+
+    def glutMainLoopEvent(self) -> None:
+        self.queue(self.clock.frames + 1)
+        self.iterate()
+        if len(self.images) >= self.limit:
+            raise FrameLimit()  # a program's own loop has no other end
 
     def install(self) -> None:
         for kind in (*_KINDS, "Idle"):
             setattr(GLUT, f"glut{kind}Func", self.register(kind))
         for name in ("glutTimerFunc", "glutInitDisplayMode", "glutCreateWindow", "glutPostRedisplay",
-                     "glutPostWindowRedisplay", "glutGet", "glutLeaveMainLoop", "glutMainLoop", "glutSwapBuffers"):
+                     "glutPostWindowRedisplay", "glutGet", "glutLeaveMainLoop", "glutMainLoop", "glutMainLoopEvent",
+                     "glutSwapBuffers"):
             setattr(GLUT, name, getattr(self, name))
         GL.glFlush, GL.glFinish = self.glFlush, self.glFinish
 

@@ -236,3 +236,26 @@ def test_program_driving_glut_main_loop_event(tmp_path, capsys) -> None:
     assert capsys.readouterr().out.splitlines()[:4] == ["frame 1 t=0.000", "key b'x'", "frame 2 t=0.100",
                                                         "frame 3 t=0.200"]
     assert len(list((tmp_path / "f").glob("frame_*.png"))) == 3
+
+
+@pytest.mark.parametrize("source,why", [
+    ((PROGRAMS / "no_swap.py").read_text(), "its callbacks never called glutSwapBuffers (double-buffered window) "
+                                            "or glFlush/glFinish (single-buffered)"),
+    ("from OpenGL.GL import *\nprint('no window')\n", "it created no GLUT window (glutCreateWindow)"),
+    ("import sys\nfrom OpenGL.GLUT import *\nglutInit(sys.argv)\nglutCreateWindow(b'w')\n",
+     "it never called glutMainLoop, glutSwapBuffers, or glFlush/glFinish in a single-buffered window"),
+])
+def test_a_run_that_presents_no_frame_fails_with_one_line(tmp_path, capsys, source, why) -> None:
+    program = tmp_path / "prog.py"
+    program.write_text(source)
+    assert main(["run", "--headless", "--frames", "3", "--out", str(tmp_path / "f"), str(program)]) == 1
+    assert capsys.readouterr().err.splitlines() == [f"softgl run: error: prog.py presented no frame: {why}"]
+    assert list((tmp_path / "f").iterdir()) == []
+
+
+def test_frames_limit_stops_a_display_callback_that_never_returns(tmp_path, capsys) -> None:
+    # without the limit inside glutSwapBuffers this program never returns to glutMainLoop
+    assert main(["run", "--frames", "3", "--out", str(tmp_path), str(PROGRAMS / "endless_display.py")]) == 0
+    assert capsys.readouterr().out.splitlines() == ["swapped t=0.0000", "swapped t=0.0333", "swapped t=0.0667",
+                                                    f"wrote 3 frame(s) to {tmp_path}/"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["frame_0001.png", "frame_0002.png", "frame_0003.png"]

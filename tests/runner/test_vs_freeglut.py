@@ -39,6 +39,12 @@ class Case:
     fps: float = 30.0
     start: float = 0.0
     expect_frames: int = 0  # how many frames the program presents before it stops (0: ``frames``)
+    args: tuple[str, ...] = ()  # the program's argv[1:] on softgl
+    reference: str = ""  # the case whose freeglut run is the reference (default: this one)
+
+    @property
+    def name(self) -> str:
+        return "_".join((self.program, *self.args))
 
 
 CASES = [
@@ -56,6 +62,11 @@ CASES = [
     Case("probe", 4, "1:key:a:1:2,2:special:F1:3:4,2:mouse:right:down:5:6,2:motion:7:8,2:passive:9:10,"
                      "3:keyup:b,3:specialup:HOME", fps=25.0, start=50.0),
     Case("quadrics", 1),                                             # needs softgl.GLU.gluSphere
+    # --frames wherever the swap happens
+    Case("endless_display", 3),                                      # display callback never returns
+    Case("own_loop", 3),                                             # own loop around glutMainLoopEvent
+    Case("own_loop", 3, args=("check",), reference="own_loop"),       # Apple's glutCheckLoop (freeglut has none)
+    Case("draw_once", 3, expect_frames=1),                           # one swap, no glutMainLoop
 ]
 
 
@@ -71,11 +82,11 @@ def references(xvfb_display: str, tmp_path_factory: pytest.TempPathFactory) -> I
     runs = {}
     try:
         for case in CASES:
-            if _available(case):
-                out = tmp / f"{case.program}.npz"
+            if _available(case) and not case.reference:
+                out = tmp / f"{case.name}.npz"
                 argv = reference_command(PROGRAMS / f"{case.program}.py", out, case.frames, case.fps, case.start,
                                          case.events)
-                runs[case.program] = ReferenceRun(argv, env, out)
+                runs[case.name] = ReferenceRun(argv, env, out)
         yield runs
     finally:
         for run in runs.values():
@@ -85,8 +96,9 @@ def references(xvfb_display: str, tmp_path_factory: pytest.TempPathFactory) -> I
 def _softgl(case: Case, out: Path) -> tuple[list[np.ndarray], str]:
     stdout = io.StringIO()
     with contextlib.redirect_stdout(stdout):
-        result = run_program(RunOptions(PROGRAMS / f"{case.program}.py", frames=case.frames, out=out, fps=case.fps,
-                                        start=case.start, events=parse_events(case.events) if case.events else {}))
+        result = run_program(RunOptions(PROGRAMS / f"{case.program}.py", args=list(case.args), frames=case.frames,
+                                        out=out, fps=case.fps, start=case.start,
+                                        events=parse_events(case.events) if case.events else {}))
     images = []
     for path in result.frames:
         with Image.open(path) as im:
@@ -94,11 +106,11 @@ def _softgl(case: Case, out: Path) -> tuple[list[np.ndarray], str]:
     return images, stdout.getvalue()
 
 
-@pytest.mark.parametrize("case", CASES, ids=[c.program for c in CASES])
+@pytest.mark.parametrize("case", CASES, ids=[c.name for c in CASES])
 def test_frames_match_freeglut(case: Case, references: dict[str, ReferenceRun], tmp_path: Path) -> None:
     if not _available(case):
         pytest.skip("softgl.GLU has no gluSphere yet (GLU quadrics)")
-    real_frames, real_stdout, renderer = references[case.program].result()
+    real_frames, real_stdout, renderer = references[case.reference or case.name].result()
     assert "llvmpipe" in renderer or "softpipe" in renderer, renderer
     ours, our_stdout = _softgl(case, tmp_path)
     assert our_stdout == real_stdout
@@ -108,8 +120,8 @@ def test_frames_match_freeglut(case: Case, references: dict[str, ReferenceRun], 
         assert mine.shape == real.shape, f"frame {k}: {mine.shape} vs {real.shape}"
         bad, p999, (r, c), diff = compare.image_stats(mine, real)
         if bad > MAX_BAD_FRACTION or p999 > P999_LIMIT:
-            path = compare._write_failure(mine, real, diff, f"run_{case.program}_frame{k}")
-            pytest.fail(f"{case.program} frame {k}: {bad * 100:.3f}% of pixels off by > {BAD_LEVEL}/255, "
+            path = compare._write_failure(mine, real, diff, f"run_{case.name}_frame{k}")
+            pytest.fail(f"{case.name} frame {k}: {bad * 100:.3f}% of pixels off by > {BAD_LEVEL}/255, "
                         f"99.9th percentile {p999:.2f}/255; worst pixel row {r} col {c}: ours "
                         f"{tuple(mine[r, c])} vs freeglut {tuple(real[r, c])}; images in {path.parent}")
 

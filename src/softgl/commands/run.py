@@ -108,10 +108,11 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
             print(line, file=sys.stderr)
         print(f"{parser.prog}: error: {exc.message}", file=sys.stderr)
         return exc.status if exc.status else 1
+    if headless and result.no_frame is not None:
+        print(f"{parser.prog}: error: {result.no_frame}", file=sys.stderr)
+        return 1
     if result.animation is not None:
         print(f"wrote {result.animation} ({result.presented} frames at {opts.fps:g} fps)")
     elif headless and result.frames:
         print(f"wrote {len(result.frames)} frame(s) to {result.frames[0].parent}/")
-    elif headless:
-        print(f"{program.name} presented no frame")
     return 0

@@ -14,6 +14,17 @@ from .state import GLUTError, _Window, _fatal, _gl, _make_current, _require_init
 _MAX_ITERATIONS_WITHOUT_FRAME = 100_000
 
 
+class FrameLimit(SystemExit):
+    """A headless run's frame limit (SOFTGL_FRAMES) ends the run: raised when the program
+    presents one more frame without having returned to the main loop (a display callback
+    that never returns, its own drawing loop, frames drawn after glutMainLoop returned) and
+    by glutMainLoopEvent/glutCheckLoop once the limit is reached.  A SystemExit (status 0),
+    so the program's ``except Exception`` handlers let it through."""
+
+    def __init__(self) -> None:
+        super().__init__(0)
+
+
 def _env_int(name: str, default: int, minimum: int) -> int:
     raw = os.environ.get(name)
     if raw is None or raw.strip() == "":
@@ -41,16 +52,21 @@ def _env_float(name: str, default: float) -> float:
 
 
 def _present(win: _Window) -> None:
-    """Present the window's current image as the next frame (main loop only)."""
+    """Present the window's current image as the next frame: inside the main loop, and
+    anywhere once :func:`_count_every_frame` was called (``softgl run``)."""
     s = _state
-    if not s.in_loop:
+    if not (s.in_loop or s.every_frame):
         return
-    s.frames_presented += 1
     if win.native is not None:
         # windowed: show the frame; no files are written and no frame limit applies
+        s.frames_presented += 1
         win.native.show(win.ctx.image())
         s.presented_this_iteration = True
         return
+    if s.frames_presented >= s.frame_limit:
+        # the limit was reached and the program went on drawing without returning to the loop
+        raise FrameLimit()
+    s.frames_presented += 1
     if s.out_dir is not None:
         s.out_dir.mkdir(parents=True, exist_ok=True)
         path = s.out_dir / f"frame_{s.frames_presented:04d}.png"
@@ -206,6 +222,13 @@ def glutMainLoopEvent() -> None:
     _run(single=True)
 
 
+def glutCheckLoop() -> None:
+    """Apple GLUT's glutCheckLoop (PyOpenGL's OpenGL.GLUT.osx): one main-loop iteration
+    without waiting, as :func:`glutMainLoopEvent`."""
+    _require_init("glutCheckLoop")
+    _run(single=True)
+
+
 def glutLeaveMainLoop() -> None:
     """Make glutMainLoop return once the running callback returns."""
     _state.leave = True
@@ -222,16 +245,33 @@ def glutMainLoop() -> None:
     _run(single=False)
 
 
-def _run(single: bool) -> None:
+def _configure_output() -> None:
+    """Frame limit, output directory and frame period from SOFTGL_FRAMES, SOFTGL_OUT, SOFTGL_FRAME_MS."""
     s = _state
-    if s.in_loop:
-        raise GLUTError("softgl: glutMainLoop/glutMainLoopEvent called from inside a GLUT callback")
     s.frame_limit = _env_int("SOFTGL_FRAMES", 1, 1)
     out = os.environ.get("SOFTGL_OUT", "frames")
     s.out_dir = Path(out) if out else None
     s.frame_ms = _env_float("SOFTGL_FRAME_MS", _DEFAULT_FRAME_MS)
+
+
+def _count_every_frame() -> None:
+    """From now on every presented frame counts, in or out of the main loop -- a program
+    that draws and swaps once without glutMainLoop, or runs its own loop, presents frames
+    too -- numbered on across glutMainLoop runs (``softgl run`` calls this before the program
+    starts; undone by :func:`softgl.glut.state._reset`)."""
+    _configure_output()
+    _state.every_frame = True
+    _state.frames_presented = 0
+    _state.saved_frames = []
+
+
+def _run(single: bool) -> None:
+    s = _state
+    if s.in_loop:
+        raise GLUTError("softgl: glutMainLoop/glutMainLoopEvent called from inside a GLUT callback")
+    _configure_output()
     timeout_s = _env_float("SOFTGL_TIMEOUT", 60.0)
-    if not (single and s.event_session):
+    if not (s.every_frame or (single and s.event_session)):
         # a glutMainLoop run, or the first of a series of glutMainLoopEvent calls, starts counting frames
         s.frames_presented = 0
         s.saved_frames = []
@@ -288,6 +328,8 @@ def _run(single: bool) -> None:
                         time.sleep(wait_ms / 1000.0)
                 else:
                     s.clock.advance_to(next_due)
+    except FrameLimit:
+        raise
     except SystemExit:
         pass  # a callback's sys.exit() ends the headless run cleanly
     finally:
@@ -297,7 +339,7 @@ def _run(single: bool) -> None:
             set_hook(None)
     if single and s.frames_presented >= s.frame_limit:
         # a program driving its own loop with glutMainLoopEvent cannot be left any other way
-        raise SystemExit(0)
+        raise FrameLimit()
 
 
 def _attach_display() -> None:

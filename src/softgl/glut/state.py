@@ -114,6 +114,7 @@ class _State:
         self.presented_this_iteration = False
         self.has_present_hook = False
         self.event_session = False  # frames are being counted across glutMainLoopEvent calls
+        self.every_frame = False  # frames presented outside the main loop count too (softgl run)
         # menus (bookkeeping only)
         self.menus: dict[int, _Menu] = {}
         self.menu_ids = itertools.count(1)

@@ -6,7 +6,7 @@ from .state import _not_implemented
 
 _NOT_IMPLEMENTED = (
     "glutStrokeCharacter", "glutStrokeHeight", "glutStrokeLength", "glutStrokeString", "glutStrokeWidth",
-    "glutCheckLoop", "glutCopyColormap", "glutCreateSubWindow", "glutEnterGameMode", "glutLeaveGameMode",
+    "glutCopyColormap", "glutCreateSubWindow", "glutEnterGameMode", "glutLeaveGameMode",
     "glutGameModeGet", "glutGameModeString", "glutEstablishOverlay", "glutRemoveOverlay", "glutShowOverlay",
     "glutHideOverlay", "glutUseLayer", "glutPostOverlayRedisplay", "glutPostWindowOverlayRedisplay",
     "glutForceJoystickFunc", "glutGetColor", "glutSetColor", "glutGetModeValues", "glutGetProcAddress",

@@ -79,13 +79,15 @@ class RunOptions:
 @dataclass
 class RunResult:
     """What a run produced: the frame PNGs (``out_dir/frame_0001.png`` ...), the animation
-    file if one was asked for, the names --lenient skipped, events never delivered."""
+    file if one was asked for, the names --lenient skipped, events never delivered, and
+    when nothing was presented, one line saying why."""
 
     frames: list[Path]
     animation: Optional[Path]
     presented: int
     skipped: list[str]
     undelivered: list[int]
+    no_frame: Optional[str] = None
 
 
 class Session:
@@ -99,14 +101,12 @@ class Session:
         self.lenient = lenient
         self.stderr = stderr
         self.skipped_names: list[str] = []
+        self.entered_loop = False
 
     # --- shim.Hooks
     def presented(self) -> None:
-        from softgl import GLUT
+        from softgl.glut.state import _state as state
 
-        state = GLUT._state
-        if not state.in_loop:
-            return
         while self.clock.frames < state.frames_presented:
             self.clock.frames += 1
             self._queue(self.clock.frames + 1)
@@ -115,6 +115,7 @@ class Session:
         return self.clock.elapsed_ms()
 
     def main_loop(self, real: Callable[[], None]) -> None:
+        self.entered_loop = True
         self._queue(self.clock.frames + 1)
         try:
             real()
@@ -122,6 +123,7 @@ class Session:
             self.presented()
 
     def main_loop_event(self, real: Callable[[], None]) -> None:
+        self.entered_loop = True
         self._queue(self.clock.frames + 1)
         try:
             real()
@@ -267,6 +269,7 @@ def run_program(opts: RunOptions, stderr: Optional[TextIO] = None) -> RunResult:
         env = {"SOFTGL_HEADLESS": None, "SOFTGL_OUT": None, "SOFTGL_FRAMES": None}
     failure: Optional[ProgramError] = None
     presented = 0
+    made_window = False
     try:
         GLUT._reset()
         with contextlib.ExitStack() as stack:
@@ -275,6 +278,9 @@ def run_program(opts: RunOptions, stderr: Optional[TextIO] = None) -> RunResult:
             stack.enter_context(shim.installed(shim.build_modules(session)))
             if opts.headless:
                 stack.enter_context(patched_time(clock))
+                from softgl.glut import loop
+
+                loop._count_every_frame()  # swaps outside glutMainLoop are frames too
             try:
                 runpy.run_path(str(program), run_name="__main__")
             except SystemExit as exc:
@@ -286,6 +292,7 @@ def run_program(opts: RunOptions, stderr: Optional[TextIO] = None) -> RunResult:
             except Exception as exc:  # the program's (or an unimplemented call's) failure
                 failure = _program_error(exc)
             presented = clock.frames
+            made_window = GLUT._state.next_window_id > 1
     finally:
         GLUT._reset()
     try:
@@ -296,15 +303,25 @@ def run_program(opts: RunOptions, stderr: Optional[TextIO] = None) -> RunResult:
                       f"delivered: the program presented {presented} frame(s) and then had nothing left to do\n")
         if failure is not None:
             raise failure
+        no_frame = f"{program.name} presented no frame: {_why_no_frame(made_window, session)}" if not presented else None
         if animation is not None:
             if not written:
-                raise ProgramError(f"{program.name} presented no frame: nothing to write to {animation}")
+                raise ProgramError(f"{no_frame or program.name + ' presented no frame'}; nothing to write to {animation}")
             write_animation(written, animation, opts.fps)
             written = []
-        return RunResult(written, animation, presented, list(session.skipped_names), undelivered)
+        return RunResult(written, animation, presented, list(session.skipped_names), undelivered, no_frame)
     finally:
         if tmp is not None:
             shutil.rmtree(tmp, ignore_errors=True)
+
+
+def _why_no_frame(made_window: bool, session: Session) -> str:
+    if not made_window:
+        return "it created no GLUT window (glutCreateWindow)"
+    if not session.entered_loop:
+        return "it never called glutMainLoop, glutSwapBuffers, or glFlush/glFinish in a single-buffered window"
+    return ("its callbacks never called glutSwapBuffers (double-buffered window) or glFlush/glFinish "
+            "(single-buffered)")
 
 
 def write_animation(frames: list[Path], path: Path, fps: float) -> Path:

@@ -302,6 +302,7 @@ def _constants_namespace(gl: dict[str, Any]) -> dict[str, Any]:
 def build_modules(hooks: Hooks) -> dict[str, types.ModuleType]:
     """Fresh stand-in modules for :data:`PROVIDED`, wired to ``hooks``."""
     from softgl import GL, GLU, GLUT
+    from softgl.glut import loop as glut_loop
     from softgl.glut import shapes as glut_shapes
     from softgl.glut import stubs as glut_stubs
 
@@ -323,6 +324,7 @@ def build_modules(hooks: Hooks) -> dict[str, types.ModuleType]:
     glut = _namespace(GLUT)
     real_swap, real_get = GLUT.glutSwapBuffers, GLUT.glutGet
     real_loop, real_loop_event = GLUT.glutMainLoop, GLUT.glutMainLoopEvent
+    real_check_loop = glut_loop.glutCheckLoop
     elapsed = GLUT.GLUT_ELAPSED_TIME
 
     def glutSwapBuffers() -> None:
@@ -340,9 +342,12 @@ def build_modules(hooks: Hooks) -> dict[str, types.ModuleType]:
     def glutMainLoopEvent() -> None:
         hooks.main_loop_event(real_loop_event)
 
+    def glutCheckLoop() -> None:
+        hooks.main_loop_event(real_check_loop)
+
     glut.update(glutSwapBuffers=glutSwapBuffers, glutGet=glutGet, glutMainLoop=glutMainLoop,
-                glutMainLoopEvent=glutMainLoopEvent)
-    for fn in (glutSwapBuffers, glutGet, glutMainLoop, glutMainLoopEvent):
+                glutMainLoopEvent=glutMainLoopEvent, glutCheckLoop=glutCheckLoop)
+    for fn in (glutSwapBuffers, glutGet, glutMainLoop, glutMainLoopEvent, glutCheckLoop):
         fn.__doc__ = getattr(GLUT, fn.__name__).__doc__
     for ns in (gl, glu):
         for name, value in list(ns.items()):
