@@ -86,8 +86,8 @@ def test_signatures_match_pyopengl():
 
 
 def test_not_implemented_stubs_raise():
-    with pytest.raises(NotImplementedError, match=r"^softgl: glutStrokeCharacter is not implemented$"):
-        G.glutStrokeCharacter(G.GLUT_STROKE_ROMAN, ord("a"))
+    with pytest.raises(NotImplementedError, match=r"^softgl: glutEstablishOverlay is not implemented$"):
+        G.glutEstablishOverlay()
 
 
 # --------------------------------------------------------------------------- init and windows (freeglut 3 under Xvfb)

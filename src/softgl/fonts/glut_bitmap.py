@@ -56,13 +56,20 @@ def _load(key: str) -> BitmapFont:
     return BitmapFont("GLUT_BITMAP_" + key, x_font, height, xorig, yorig, tuple(glyphs))
 
 
+def font_key(font: Any, kind: str, fonts: dict) -> str:
+    """The key in `fonts` of a GLUT font handle (softgl.GLUT.GLUT_<KIND>_*, or its name);
+    ValueError when it is no font of that kind."""
+    name = font if isinstance(font, str) else getattr(font, "name", None)
+    prefix = f"GLUT_{kind.upper()}_"
+    key = name[len(prefix):] if isinstance(name, str) and name.startswith(prefix) else None
+    if key not in fonts:
+        raise ValueError(f"softgl: {font!r} is not a GLUT {kind} font")
+    return key
+
+
 def font_of(font: Any) -> BitmapFont:
     """The bitmap font of a GLUT font handle (softgl.GLUT.GLUT_BITMAP_*, or its name)."""
-    name = font if isinstance(font, str) else getattr(font, "name", None)
-    key = name[len("GLUT_BITMAP_"):] if isinstance(name, str) and name.startswith("GLUT_BITMAP_") else None
-    if key not in FONTS:
-        raise ValueError(f"softgl: {font!r} is not a GLUT bitmap font")
-    return _load(key)
+    return _load(font_key(font, "bitmap", FONTS))
 
 
 def _code(ch: Any) -> int:

@@ -5,7 +5,6 @@ from __future__ import annotations
 from .state import _not_implemented
 
 _NOT_IMPLEMENTED = (
-    "glutStrokeCharacter", "glutStrokeHeight", "glutStrokeLength", "glutStrokeString", "glutStrokeWidth",
     "glutCopyColormap", "glutCreateSubWindow", "glutEnterGameMode", "glutLeaveGameMode",
     "glutGameModeGet", "glutGameModeString", "glutEstablishOverlay", "glutRemoveOverlay", "glutShowOverlay",
     "glutHideOverlay", "glutUseLayer", "glutPostOverlayRedisplay", "glutPostWindowOverlayRedisplay",
