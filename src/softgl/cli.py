@@ -122,13 +122,12 @@ def run_headless(program: Path, frames: int = 1) -> list[Path]:
 
 
 def _save_as(frame: Path, out: Path) -> None:
-    if out.suffix.lower() == ".png":
-        shutil.copyfile(frame, out)
-        return
     from PIL import Image
 
+    from .output.images import save_image
+
     with Image.open(frame) as img:
-        img.convert("RGB").save(out)
+        save_image(img.convert("RGB"), out)
 
 
 @command("tutorial", help="render a step of the lecture's lighting tutorial (640x480) to an image")

@@ -233,3 +233,135 @@ def test_tutorial_scenes_at_t0_are_the_tutorial_programs_frame_1(scene_name, ste
         shutil.rmtree(frames[0].parent, ignore_errors=True)
     ours = render_frame(SCENES[scene_name].draw, 0, 60, 640, 480)
     assert (ours == program).all()
+
+
+# --------------------------------------------------------------------------- no data loss
+
+
+def _partials(directory: Path) -> list[str]:
+    return sorted(p.name for p in directory.iterdir() if ".partial" in p.name)
+
+
+@pytest.mark.parametrize("name", ["keep.gif", "keep.mp4"])
+def test_interrupted_write_keeps_the_old_file(tmp_path, name):
+    target = tmp_path / name
+    target.write_bytes(b"the old animation")
+
+    def frames_then_ctrl_c():
+        yield from _ramp_frames(3)
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        write_animation(frames_then_ctrl_c(), target, fps=10)
+    assert target.read_bytes() == b"the old animation"
+    assert _partials(tmp_path) == []
+
+
+@pytest.mark.parametrize("name", ["a.gif", "a.mp4"])
+def test_frames_are_streamed_not_kept(tmp_path, name):
+    # The writer holds no RGB frame once it has taken the next one (a GIF keeps 8-bit palette
+    # images, an MP4 sends each frame to ffmpeg), so memory does not grow with 3 bytes a pixel.
+    import gc
+    import weakref
+
+    alive = []
+
+    def frames():
+        for k in range(4):
+            frame = _ramp_frames(4)[k].copy()  # made one at a time, as a renderer does
+            alive.append(weakref.ref(frame))
+            yield frame
+            del frame
+
+    def still_alive():
+        gc.collect()
+        return sum(ref() is not None for ref in alive[:-1])
+
+    seen = []
+    for _ in write_animation_steps(frames(), tmp_path / name, seen, still_alive):
+        pass
+    assert seen == [0, 0, 0, 0]
+    assert (tmp_path / name).stat().st_size > 0
+
+
+def write_animation_steps(frames, path, seen, still_alive):
+    from softgl.output.animation import AnimationWriter
+
+    with AnimationWriter(path, fps=10) as writer:
+        for frame in frames:
+            writer.append(frame)
+            del frame
+            seen.append(still_alive())
+            yield
+
+
+def test_write_to_an_unwritable_place_is_an_error(tmp_path, capsys):
+    # /proc takes no new files, even from root: exit status 1 and one line naming the target.
+    status = cli.main(["animate", "--out", "/proc/softgl-test.mp4", "--frames", "2", "--size", "16x12"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert status == 1
+    assert len(err) == 1 and "cannot write /proc/softgl-test.mp4" in err[0]
+    assert "wrote" not in capsys.readouterr().out
+
+
+def test_mp4_without_imageio_ffmpeg_names_the_extra(tmp_path):
+    import subprocess
+    import sys
+
+    program = ("import sys; sys.modules['imageio_ffmpeg'] = None\n"
+               "from softgl import cli; import softgl.commands\n"
+               f"sys.exit(cli.main(['animate', '--out', {str(tmp_path / 'a.mp4')!r}, '--frames', '2']))")
+    done = subprocess.run([sys.executable, "-c", program], capture_output=True, text=True)
+    assert done.returncode == 2
+    assert done.stderr.strip().splitlines()[-1] == ("softgl animate: error: argument --out: MP4 output needs "
+                                                    "imageio-ffmpeg: pip install 'softgl[mp4]'")
+    assert not (tmp_path / "a.mp4").exists() and _partials(tmp_path) == []
+
+
+def test_ctrl_c_with_jobs_exits_130_and_leaves_no_process(tmp_path):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    target = tmp_path / "keep.gif"
+    target.write_bytes(b"the old animation")
+    mark = f"softgl-ctrl-c-{os.getpid()}"
+    proc = subprocess.Popen([sys.executable, "-m", "softgl", "animate", "--jobs", "2", "--frames", "3000",
+                             "--size", "64x48", "--out", str(target)], start_new_session=True,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env={**os.environ, "SOFTGL_MARK": mark})
+    deadline = time.monotonic() + 120
+    while not _partials(tmp_path) and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.2)
+    time.sleep(3)  # the workers are rendering now
+    os.killpg(proc.pid, signal.SIGINT)  # Ctrl-C reaches the whole process group
+    try:
+        _, err = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.communicate()
+        pytest.fail("softgl animate --jobs 2 did not stop within 60 s of Ctrl-C")
+    assert proc.returncode == 130
+    assert err.decode().strip().splitlines()[-1] == "softgl animate: interrupted"
+    assert "Traceback" not in err.decode() and "leaked" not in err.decode()
+    time.sleep(0.5)
+    orphans = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            with open(f"/proc/{pid}/environ", "rb") as f:
+                orphans += [pid] if f"SOFTGL_MARK={mark}".encode() in f.read() else []
+        except OSError:
+            pass
+    assert orphans == []
+    assert target.read_bytes() == b"the old animation" and _partials(tmp_path) == []
+
+
+def test_more_jobs_than_cores_is_capped_with_a_note(tmp_path, capsys):
+    import os
+
+    cores = os.cpu_count() or 1
+    status = cli.main(["animate", "--out", str(tmp_path / "a.gif"), "--frames", "2", "--size", "16x12",
+                       "--jobs", str(cores + 3)])
+    assert status == 0
+    assert f"using {cores}" in capsys.readouterr().err

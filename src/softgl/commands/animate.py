@@ -69,8 +69,11 @@ def _animate_args(p: argparse.ArgumentParser) -> Handler:
 
 
 def _run_animate(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
+    import os
+    import sys
+
     from softgl.gallery.animations import SCENES
-    from softgl.output.animation import FORMATS, ProgressBar, render_frames, write_animation
+    from softgl.output.animation import FORMATS, MissingExtraError, ProgressBar, counted, iter_frames, write_animation
 
     out = Path(args.out)
     if out.suffix.lower() not in FORMATS:
@@ -79,15 +82,21 @@ def _run_animate(args: argparse.Namespace, parser: argparse.ArgumentParser) -> i
         parser.error(f"argument --out: {str(out)!r} is a directory")
     if not out.parent.is_dir():
         parser.error(f"argument --out: directory {str(out.parent)!r} does not exist")
-    if out.suffix.lower() == ".mp4":
-        try:
-            import imageio_ffmpeg  # noqa: F401
-        except ImportError:
-            parser.error("argument --out: writing MP4 needs the imageio-ffmpeg package")
     width, height = args.size
     scene = SCENES[args.scene]
+    jobs = args.jobs
+    cores = os.cpu_count() or 1
+    if jobs > cores:
+        # Each worker holds its own numba and LLVM (about 150 MB); more workers than cores
+        # only multiply that.
+        print(f"softgl animate: --jobs {jobs} is more than this machine's {cores} cores; using {cores}",
+              file=sys.stderr)
+        jobs = cores
     bar = ProgressBar(args.frames, label=f"{scene.name}: frames")
-    frames = render_frames(scene.draw, args.frames, width, height, jobs=args.jobs, progress=bar)
-    write_animation(frames, out, args.fps)
+    frames = counted(iter_frames(scene.draw, args.frames, width, height, jobs=jobs), bar)
+    try:
+        write_animation(frames, out, args.fps)
+    except MissingExtraError as exc:
+        parser.error(f"argument --out: {exc}")
     print(f"wrote {out} ({args.frames} frames, {width}x{height}, {args.fps:g} fps, scene {scene.name})")
     return 0

@@ -13,6 +13,7 @@ from typing import Callable, Iterable, Optional, Sequence
 
 import numpy as np
 
+from ..output.images import save_image, save_text
 from .figures import FIGURES, Figure, render_figure
 
 CAPTION_BACKGROUND = (255, 255, 255)
@@ -231,10 +232,10 @@ def build_gallery(
             w, h = fig.pixel_size(size)
             image = unavailable_image(w, h, f"not available in this build ({', '.join(fig.extensions) or 'GL'})")
         file = f"{fig.name}.png"
-        label_image(image, fig.caption, font_size_for(size)).save(out / file)
+        save_image(label_image(image, fig.caption, font_size_for(size)), out / file)
         entries.append(Entry(fig, file, error))
         if progress is not None:
             progress(i + 1, len(figs), fig)
-    contact_sheet(entries, out).save(out / CONTACT_SHEET)
-    (out / INDEX_HTML).write_text(index_html(entries), encoding="utf-8")
+    save_image(contact_sheet(entries, out), out / CONTACT_SHEET)
+    save_text(index_html(entries), out / INDEX_HTML)
     return entries

@@ -8,13 +8,14 @@ it and whatever ``jobs`` is.
 """
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
 import os
 import sys
 import time
 from pathlib import Path
 from types import ModuleType
-from typing import Any, Callable, Iterator, Optional, Sequence, TextIO
+from typing import Any, Callable, Iterable, Iterator, Optional, TextIO
 
 import numpy as np
 
@@ -106,7 +107,13 @@ def _process_state() -> dict[str, Any]:
 
 
 def _init_worker(state: dict[str, Any], threads: int) -> None:
+    import signal
+
     from softgl.geometry import glut_shapes
+
+    # Ctrl-C reaches the whole process group: the parent alone handles it (it terminates the
+    # pool and removes the partial file); workers dying of it would print a traceback each.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
     glut_shapes._FIRST_TEAPOT_SIZE.clear()
     glut_shapes._FIRST_TEAPOT_SIZE.update(state["first_teapot_size"])
@@ -144,81 +151,168 @@ def iter_frames(scene: SceneFn, frames: int, width: int, height: int, jobs: int 
         yield from pool.imap(_render_task, tasks, chunksize=1)
 
 
-def render_frames(scene: SceneFn, frames: int, width: int, height: int, jobs: int = 1,
-                  progress: Optional[ProgressBar] = None) -> list[np.ndarray]:
-    """All frames of ``scene`` as a list of (height, width, 3) uint8 arrays; ``progress``
-    (if given) is updated per frame and closed at the end."""
-    out: list[np.ndarray] = []
+def counted(images: Iterable[np.ndarray], progress: Optional[ProgressBar]) -> Iterator[np.ndarray]:
+    """``images`` unchanged, updating ``progress`` (if given) per image and closing it at the end."""
     try:
-        for image in iter_frames(scene, frames, width, height, jobs):
-            out.append(image)
+        for image in images:
+            yield image
             if progress is not None:
                 progress.update()
     finally:
         if progress is not None:
             progress.close()
-    return out
+
+
+def render_frames(scene: SceneFn, frames: int, width: int, height: int, jobs: int = 1,
+                  progress: Optional[ProgressBar] = None) -> list[np.ndarray]:
+    """All frames of ``scene`` as a list of (height, width, 3) uint8 arrays (to write them,
+    stream :func:`iter_frames` into :func:`write_animation` instead: no list is kept)."""
+    return list(counted(iter_frames(scene, frames, width, height, jobs), progress))
 
 
 # --------------------------------------------------------------------------- writing
 
 
-def _check_frames(frames: Sequence[np.ndarray]) -> np.ndarray:
-    if len(frames) == 0:
-        raise ValueError("no frames to write")
-    stack = np.stack([np.asarray(f, dtype=np.uint8)[..., :3] for f in frames])
-    if stack.ndim != 4 or stack.shape[-1] != 3:
-        raise ValueError(f"frames must be (H, W, 3) images, got shape {stack.shape[1:]}")
-    return stack
+def _frame(image: np.ndarray) -> np.ndarray:
+    frame = np.asarray(image)
+    if frame.ndim != 3 or frame.shape[-1] not in (3, 4):
+        raise ValueError(f"frames must be (H, W, 3) images, got shape {frame.shape}")
+    return np.ascontiguousarray(frame[..., :3], dtype=np.uint8)
 
 
-def write_gif(frames: Sequence[np.ndarray], path: Path | str, fps: float) -> Path:
-    """An animated, endlessly looping GIF of ``frames`` at ``fps`` frames per second.
+class AnimationWriter:
+    """Frames in, one at a time; a GIF or MP4 out (by the path's extension), written under a
+    temporary name beside the target and renamed over it when :meth:`close` completes.
 
-    GIF stores frame delays in 1/100 s, so the delay is rounded to 10 ms steps; Pillow
-    merges *consecutive identical* frames into one longer frame (the file then has
-    fewer frames than given but plays the same).
+    Frames are not kept as RGB arrays: an MP4 streams each frame to ffmpeg, a GIF keeps each
+    one as the 8-bit palette image it will be stored as (Pillow converts every RGB frame so
+    when it writes a GIF; converting here gives the same file at a third of the memory).
+    :meth:`abort` (or an exception in a ``with`` block) deletes the temporary file and leaves
+    any earlier file at the target untouched.
     """
-    import imageio.v3 as iio
 
-    path = Path(path)
-    stack = _check_frames(frames)
-    iio.imwrite(path, stack, extension=".gif", plugin="pillow", duration=1000.0 / fps, loop=0)
-    return path
+    def __init__(self, path: Path | str, fps: float):
+        self.path = Path(path)
+        self.suffix = self.path.suffix.lower()
+        if self.suffix not in FORMATS:
+            raise ValueError(f"cannot write an animation as {self.suffix or 'a file without extension'!r} "
+                             "(use .gif or .mp4)")
+        if self.suffix == ".mp4":
+            _require_ffmpeg()
+        self.fps = float(fps)
+        self.count = 0
+        self._size: Optional[tuple[int, int]] = None
+        self._palette_frames: list[Any] = []
+        self._ffmpeg: Any = None
+        from .images import replacing
+
+        self._replacing = replacing(self.path)
+        self._temporary = self._replacing.__enter__()
+
+    def append(self, image: np.ndarray) -> None:
+        frame = _frame(image)
+        h, w = frame.shape[:2]
+        if self._size is None:
+            self._size = (w, h)
+        elif self._size != (w, h):
+            raise ValueError(f"frame {self.count} is {w}x{h}, the first was {self._size[0]}x{self._size[1]}")
+        if self.suffix == ".gif":
+            from PIL import Image
+
+            self._palette_frames.append(Image.fromarray(frame).convert("P", palette=Image.Palette.ADAPTIVE))
+        else:
+            self._send_mp4(frame)
+        self.count += 1
+
+    def _send_mp4(self, frame: np.ndarray) -> None:
+        # yuv420p (playable everywhere) needs even dimensions: an odd width or height is padded
+        # by repeating the last column or row (the picture is not rescaled).
+        h, w = frame.shape[:2]
+        pad_h, pad_w = h % 2, w % 2
+        if pad_h or pad_w:
+            frame = np.pad(frame, ((0, pad_h), (0, pad_w), (0, 0)), mode="edge")
+        if self._ffmpeg is None:
+            import imageio_ffmpeg
+
+            self._ffmpeg = imageio_ffmpeg.write_frames(
+                str(self._temporary), (w + pad_w, h + pad_h), fps=self.fps, codec="libx264",
+                pix_fmt_in="rgb24", pix_fmt_out="yuv420p", macro_block_size=1, quality=8,
+                ffmpeg_log_level="error")
+            self._ffmpeg.send(None)  # start the ffmpeg process
+        self._ffmpeg.send(np.ascontiguousarray(frame))
+
+    def close(self) -> Path:
+        """Finish the file and rename it to the target; raises (and removes the partial file)
+        when there were no frames or the encoder failed."""
+        try:
+            if self.count == 0:
+                raise ValueError("no frames to write")
+            if self.suffix == ".gif":
+                first, *rest = self._palette_frames
+                # GIF stores delays in 1/100 s, so the delay is rounded to 10 ms steps; Pillow
+                # merges consecutive identical frames into one longer frame (same playback).
+                first.save(self._temporary, format="GIF", save_all=True, append_images=rest,
+                           duration=1000.0 / self.fps, loop=0)
+                self._palette_frames = []
+            else:
+                writer, self._ffmpeg = self._ffmpeg, None
+                writer.close()
+        except BaseException as exc:
+            self.abort(exc)
+            raise
+        self._replacing.__exit__(None, None, None)
+        return self.path
+
+    def abort(self, exc: Optional[BaseException] = None) -> None:
+        """Stop without writing the target (the partial file is deleted)."""
+        if self._ffmpeg is not None:
+            writer, self._ffmpeg = self._ffmpeg, None
+            with contextlib.suppress(Exception):
+                writer.close()
+        self._palette_frames = []
+        error = exc if exc is not None else KeyboardInterrupt()
+        with contextlib.suppress(BaseException):
+            self._replacing.__exit__(type(error), error, None)
+
+    def __enter__(self) -> "AnimationWriter":
+        return self
+
+    def __exit__(self, exc_type, exc, tb) -> None:
+        if exc is None:
+            self.close()
+        else:
+            self.abort(exc)
 
 
-def write_mp4(frames: Sequence[np.ndarray], path: Path | str, fps: float) -> Path:
-    """An H.264 MP4 (yuv420p, playable everywhere) of ``frames`` at ``fps``.
-
-    yuv420p needs even dimensions: an odd width/height is padded by repeating the last
-    column/row (the picture is not rescaled).
-    """
-    import imageio_ffmpeg
-
-    path = Path(path)
-    stack = _check_frames(frames)
-    n, h, w, _ = stack.shape
-    pad_h, pad_w = h % 2, w % 2
-    if pad_h or pad_w:
-        stack = np.pad(stack, ((0, 0), (0, pad_h), (0, pad_w), (0, 0)), mode="edge")
-    writer = imageio_ffmpeg.write_frames(
-        str(path), (w + pad_w, h + pad_h), fps=fps, codec="libx264", pix_fmt_in="rgb24",
-        pix_fmt_out="yuv420p", macro_block_size=1, quality=8, ffmpeg_log_level="error",
-    )
-    writer.send(None)  # start the ffmpeg process
+def _require_ffmpeg() -> None:
     try:
-        for frame in stack:
-            writer.send(np.ascontiguousarray(frame))
-    finally:
-        writer.close()
-    return path
+        import imageio_ffmpeg  # noqa: F401
+    except ImportError:
+        raise MissingExtraError("MP4 output needs imageio-ffmpeg: pip install 'softgl[mp4]'") from None
 
 
-def write_animation(frames: Sequence[np.ndarray], path: Path | str, fps: float) -> Path:
-    """Write ``frames`` as a GIF or MP4, chosen by ``path``'s extension (see FORMATS)."""
-    suffix = Path(path).suffix.lower()
-    if suffix == ".gif":
-        return write_gif(frames, path, fps)
-    if suffix == ".mp4":
-        return write_mp4(frames, path, fps)
-    raise ValueError(f"cannot write an animation as {suffix or 'a file without extension'!r} (use .gif or .mp4)")
+class MissingExtraError(RuntimeError):
+    """An optional dependency (a pip extra of softgl) is not installed; the message names it."""
+
+
+def write_animation(frames: Iterable[np.ndarray], path: Path | str, fps: float) -> Path:
+    """Write ``frames`` (any iterable: a list, or :func:`iter_frames` to stream them) as a GIF
+    or MP4, chosen by ``path``'s extension (see FORMATS), replacing ``path`` only when done."""
+    with AnimationWriter(path, fps) as writer:
+        for frame in frames:
+            writer.append(frame)
+    return Path(path)
+
+
+def write_gif(frames: Iterable[np.ndarray], path: Path | str, fps: float) -> Path:
+    """An animated, endlessly looping GIF of ``frames`` at ``fps`` frames per second."""
+    if Path(path).suffix.lower() != ".gif":
+        raise ValueError(f"{str(path)!r} is not a .gif path")
+    return write_animation(frames, path, fps)
+
+
+def write_mp4(frames: Iterable[np.ndarray], path: Path | str, fps: float) -> Path:
+    """An H.264 MP4 (yuv420p) of ``frames`` at ``fps``."""
+    if Path(path).suffix.lower() != ".mp4":
+        raise ValueError(f"{str(path)!r} is not a .mp4 path")
+    return write_animation(frames, path, fps)
