@@ -19,14 +19,15 @@ def vector(values, count: int | None = None) -> np.ndarray:
     return arr
 
 
-def four_vector(values, count: int) -> np.ndarray:
-    """vector(values, count), but a 3-element colour or position where 4 are read gets 1.0 as
-    its fourth element: PyOpenGL programs often pass (r, g, b), and C GL would read past the
-    array (softgl's choice, docs/CONFORMANCE.md)."""
+def padded(values, count: int) -> np.ndarray:
+    """The first `count` values, a short sequence completed with zeros. C GL reads `count`
+    values whatever PyOpenGL's glLight*v / glLightModel*v / glMaterial*v were given; with
+    PyOpenGL + Mesa the missing ones read as 0 in practice (a 3-element GL_POSITION is
+    directional, w = 0), measured in tests/compat/test_short_vectors.py (docs/CONFORMANCE.md)."""
     arr = vector(values)
-    if count == 4 and arr.size == 3:
-        return np.append(arr, 1.0)
-    return vector(arr, count)
+    if arr.size < count:
+        arr = np.concatenate([arr, np.zeros(count - arr.size)])
+    return arr[:count]
 
 
 def scalar(value) -> float:

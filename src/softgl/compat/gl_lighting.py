@@ -7,7 +7,7 @@ import numpy as np
 
 from ..state import defaults as D
 from ..state.material import apply_color
-from .convert import float_to_int, float_to_int_color, four_vector, vector
+from .convert import float_to_int, float_to_int_color, padded, vector
 from .core import command, invalid_enum, invalid_value, lookup
 from .enums import CONSTANTS as C
 from .enums import table
@@ -75,7 +75,7 @@ def _set_light(ctx, light, pname, values: np.ndarray, scalar_only: bool) -> None
 
 def _int_light_values(pname, params) -> np.ndarray:
     """glLightiv: colours map the int range to [-1, 1] (table 2.9); positions are taken as is."""
-    v = vector(params)
+    v = padded(params, _light_value_count(pname))
     if int(pname) in (C["GL_AMBIENT"], C["GL_DIFFUSE"], C["GL_SPECULAR"]):
         return (2.0 * v + 1.0) / 4294967295.0
     return v
@@ -98,12 +98,12 @@ def glLighti(ctx, light, pname, param):
 
 @command
 def glLightfv(ctx, light, pname, params):
-    _set_light(ctx, light, pname, four_vector(params, _light_value_count(pname)), scalar_only=False)
+    _set_light(ctx, light, pname, padded(params, _light_value_count(pname)), scalar_only=False)
 
 
 @command
 def glLightiv(ctx, light, pname, params):
-    values = _int_light_values(pname, params)[:_light_value_count(pname)]
+    values = _int_light_values(pname, params)
     _set_light(ctx, light, pname, values, scalar_only=False)
 
 
@@ -171,12 +171,12 @@ def glLightModeli(ctx, pname, param):
 
 @command
 def glLightModelfv(ctx, pname, params):
-    _set_light_model(ctx, pname, four_vector(params, _light_model_count(pname)), scalar_only=False)
+    _set_light_model(ctx, pname, padded(params, _light_model_count(pname)), scalar_only=False)
 
 
 @command
 def glLightModeliv(ctx, pname, params):
-    v = vector(params, _light_model_count(pname))
+    v = padded(params, _light_model_count(pname))
     if pname == C["GL_LIGHT_MODEL_AMBIENT"]:
         v = (2.0 * v + 1.0) / 4294967295.0
     _set_light_model(ctx, pname, v, scalar_only=False)
@@ -238,12 +238,12 @@ def glMateriali(ctx, face, pname, param):
 
 @command(inside_begin_end=True)
 def glMaterialfv(ctx, face, pname, params):
-    _set_material(ctx, face, pname, four_vector(params, _material_value_count(pname)), scalar_only=False)
+    _set_material(ctx, face, pname, padded(params, _material_value_count(pname)), scalar_only=False)
 
 
 @command(inside_begin_end=True)
 def glMaterialiv(ctx, face, pname, params):
-    v = vector(params, _material_value_count(pname))
+    v = padded(params, _material_value_count(pname))
     if pname not in (GL_SHININESS, C["GL_COLOR_INDEXES"]):
         v = (2.0 * v + 1.0) / 4294967295.0
     _set_material(ctx, face, pname, v, scalar_only=False)
