@@ -12,6 +12,8 @@ ${PYTHON:-python3} -c 'import tkinter' >/dev/null 2>&1 || missing="$missing libt
 # The bitmap-font data is regenerated from these X11 fonts in a test (tools/gen_bitmap_fonts.py).
 [ -f /usr/share/fonts/X11/misc/8x13-ISO8859-1.pcf.gz ] || missing="$missing xfonts-base"
 [ -f /usr/share/fonts/X11/75dpi/timR24-ISO8859-1.pcf.gz ] || missing="$missing xfonts-75dpi"
+# The stroke-font data is regenerated from the Hershey fonts in a test (tools/gen_stroke_fonts.py).
+[ -f /usr/share/hershey-fonts/rowmans.jhf ] || missing="$missing hershey-fonts-data"
 [ -z "$missing" ] && exit 0
 if [ "$(id -u)" = "0" ] && command -v apt-get >/dev/null 2>&1; then
     echo "installing Debian packages:$missing"
