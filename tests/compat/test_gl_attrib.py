@@ -99,3 +99,303 @@ def test_client_attrib_line_width_point_size_match_mesa():
         if b.value is not None:
             np.testing.assert_allclose(np.asarray(a.value, float), np.asarray(b.value, float), err_msg=str(i))
     assert [r.error for r in ours][2:4] == [0x501, 0x501] and ours[-1].error == 0x504
+
+
+# --- every group against every piece of state ------------------------------------------------
+#
+# Each state item is (a, b): `a` sets a non-default value before the push, `b` another one after
+# it; after the pop every query softgl answers is compared with Mesa's after the same sequence.
+# A pushed group must bring back the `a` values of its state, every other state keeps `b`.
+
+import pytest  # noqa: E402
+
+from softgl.compat import gl_get, gl_pixels  # noqa: E402,F401  (gl_pixels registers its queries)
+from softgl.compat.enums import CONSTANTS as _C, NAME_OF_VALUE  # noqa: E402
+from softgl.compat.gl_raster import _RECORDED_CAPS  # noqa: E402
+from softgl.compat.gl_vertex import CLIENT_STATES  # noqa: E402
+
+# The imaging subset's capabilities: without ARB_imaging, GL_INVALID_ENUM (Mesa and softgl).
+_IMAGING = ["GL_COLOR_TABLE", "GL_POST_CONVOLUTION_COLOR_TABLE", "GL_POST_COLOR_MATRIX_COLOR_TABLE",
+            "GL_CONVOLUTION_1D", "GL_CONVOLUTION_2D", "GL_SEPARABLE_2D", "GL_HISTOGRAM", "GL_MINMAX"]
+_APPLIED_CAPS = ["GL_LIGHTING", *[f"GL_LIGHT{i}" for i in range(8)], "GL_DEPTH_TEST", "GL_CULL_FACE",
+                 "GL_NORMALIZE", "GL_RESCALE_NORMAL", "GL_COLOR_MATERIAL"]
+_CAPS = _APPLIED_CAPS + sorted(NAME_OF_VALUE[c] for c in _RECORDED_CAPS)
+_CLIENT_CAPS = sorted(NAME_OF_VALUE[c] for c in CLIENT_STATES)
+_INITIALLY_ENABLED = {"GL_DITHER", "GL_MULTISAMPLE"}
+# Queries not compared with Mesa: softgl's extension; implementation limits (not state); the
+# raster texture coordinates (softgl has no texture coordinate generation, docs/CONFORMANCE.md).
+_NOT_COMPARED = {"GL_SPECULAR_MODEL_SOFTGL", "GL_MAX_CLIP_PLANES", "GL_MAX_TEXTURE_SIZE",
+                 "GL_MAX_ELEMENTS_VERTICES", "GL_MAX_ELEMENTS_INDICES", "GL_CURRENT_RASTER_TEXTURE_COORDS",
+                 # Lit under GL_SINGLE_COLOR: softgl (0, 0, 0, 0), Mesa (0, 0, 0, 1); lighting, not the stack.
+                 "GL_CURRENT_RASTER_SECONDARY_COLOR"}
+# PyOpenGL has no output size for these: the query is given the array to fill.
+_SIZED = {"GL_CURRENT_SECONDARY_COLOR": 4, "GL_CURRENT_RASTER_SECONDARY_COLOR": 4}
+
+# Client arrays (never drawn from): large enough for every size and stride used below.
+_DOUBLES = np.zeros(64, np.float64)
+_FLOATS = np.zeros(64, np.float32)
+_BYTES = np.zeros(64, np.uint8)
+
+
+def _matrices(angle):
+    def set_(GL):
+        for mode in (GL.GL_MODELVIEW, GL.GL_PROJECTION, GL.GL_TEXTURE):
+            GL.glMatrixMode(mode)
+            GL.glPushMatrix()
+            GL.glRotatef(angle, 0.0, 0.0, 1.0)
+    return set_
+
+
+def _caps(toggled: bool):
+    def set_(GL):
+        for name in _CAPS:
+            on = toggled != (name in _INITIALLY_ENABLED)
+            (GL.glEnable if on else GL.glDisable)(getattr(GL, name))
+        for name in _CLIENT_CAPS:
+            (GL.glEnableClientState if toggled else GL.glDisableClientState)(getattr(GL, name))
+    return set_
+
+
+def _lights(k):
+    def set_(GL):
+        for i in range(8):
+            light = GL.GL_LIGHT0 + i
+            GL.glLightfv(light, GL.GL_AMBIENT, (0.1 * k, 0.2, 0.3, 0.4))
+            GL.glLightfv(light, GL.GL_DIFFUSE, (0.5, 0.1 * k, 0.7, 0.8))
+            GL.glLightfv(light, GL.GL_SPECULAR, (0.9, 0.1, 0.1 * k, 0.3))
+            GL.glLightfv(light, GL.GL_POSITION, (1.0, 2.0 * k, 3.0, 1.0))
+            GL.glLightfv(light, GL.GL_SPOT_DIRECTION, (0.0, k, -1.0))
+            GL.glLightf(light, GL.GL_SPOT_EXPONENT, 2.0 * k + i)
+            GL.glLightf(light, GL.GL_SPOT_CUTOFF, 10.0 * k)
+            GL.glLightf(light, GL.GL_CONSTANT_ATTENUATION, 2.0 * k)
+            GL.glLightf(light, GL.GL_LINEAR_ATTENUATION, 0.5 * k)
+            GL.glLightf(light, GL.GL_QUADRATIC_ATTENUATION, 0.25 * k)
+    return set_
+
+
+def _materials(k):
+    def set_(GL):
+        for face, j in ((GL.GL_FRONT, 1), (GL.GL_BACK, 2)):
+            GL.glMaterialfv(face, GL.GL_AMBIENT, (0.1 * k, 0.1 * j, 0.3, 1.0))
+            GL.glMaterialfv(face, GL.GL_DIFFUSE, (0.2, 0.1 * k, 0.1 * j, 1.0))
+            GL.glMaterialfv(face, GL.GL_SPECULAR, (0.1 * j, 0.3, 0.1 * k, 1.0))
+            GL.glMaterialfv(face, GL.GL_EMISSION, (0.1 * k, 0.2, 0.1 * j, 1.0))
+            GL.glMaterialf(face, GL.GL_SHININESS, 10.0 * k + j)
+            GL.glMaterialfv(face, GL.GL_COLOR_INDEXES, (k, k + j, k + 2 * j))
+    return set_
+
+
+def _pixel_store(k):
+    def set_(GL):
+        for direction in ("PACK", "UNPACK"):
+            for name in ("ROW_LENGTH", "SKIP_ROWS", "SKIP_PIXELS", "IMAGE_HEIGHT", "SKIP_IMAGES"):
+                GL.glPixelStorei(getattr(GL, f"GL_{direction}_{name}"), 3 * k)
+            GL.glPixelStorei(getattr(GL, f"GL_{direction}_ALIGNMENT"), 2 if k == 1 else 8)
+            GL.glPixelStorei(getattr(GL, f"GL_{direction}_SWAP_BYTES"), k == 1)
+            GL.glPixelStorei(getattr(GL, f"GL_{direction}_LSB_FIRST"), k == 1)
+    return set_
+
+
+def _hints(GL, mode):
+    for name in ("PERSPECTIVE_CORRECTION", "POINT_SMOOTH", "LINE_SMOOTH", "POLYGON_SMOOTH", "FOG",
+                 "GENERATE_MIPMAP", "TEXTURE_COMPRESSION", "FRAGMENT_SHADER_DERIVATIVE"):
+        GL.glHint(getattr(GL, f"GL_{name}_HINT"), mode)
+
+
+# (a, b) pairs in the order they run; the matrices before the matrix mode they leave behind.
+_STATE = [
+    (_matrices(30.0), _matrices(60.0)),
+    (lambda GL: GL.glMatrixMode(GL.GL_PROJECTION), lambda GL: GL.glMatrixMode(GL.GL_TEXTURE)),
+    (lambda GL: GL.glViewport(1, 2, 30, 40), lambda GL: GL.glViewport(3, 4, 50, 20)),
+    (lambda GL: GL.glDepthRange(0.2, 0.8), lambda GL: GL.glDepthRange(0.4, 0.6)),
+    (lambda GL: GL.glShadeModel(GL.GL_FLAT), lambda GL: GL.glShadeModel(GL.GL_SMOOTH)),
+    (lambda GL: GL.glColorMaterial(GL.GL_FRONT, GL.GL_SPECULAR), lambda GL: GL.glColorMaterial(GL.GL_BACK, GL.GL_EMISSION)),
+    (lambda GL: (GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, (0.1, 0.2, 0.3, 0.4)),
+                 GL.glLightModeli(GL.GL_LIGHT_MODEL_LOCAL_VIEWER, 1), GL.glLightModeli(GL.GL_LIGHT_MODEL_TWO_SIDE, 1),
+                 GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SEPARATE_SPECULAR_COLOR)),
+     lambda GL: (GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, (0.5, 0.6, 0.7, 0.8)),
+                 GL.glLightModeli(GL.GL_LIGHT_MODEL_LOCAL_VIEWER, 0), GL.glLightModeli(GL.GL_LIGHT_MODEL_TWO_SIDE, 0),
+                 GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SINGLE_COLOR))),
+    (_lights(1), _lights(2)),
+    (_materials(1), _materials(2)),
+    (lambda GL: (GL.glColor4f(0.1, 0.2, 0.3, 0.4),
+                 GL.glNormal3f(0.0, 1.0, 0.0), GL.glEdgeFlag(False), GL.glRasterPos3f(0.1, 0.2, 0.3)),
+     lambda GL: (GL.glColor4f(0.6, 0.7, 0.8, 0.9),
+                 GL.glNormal3f(1.0, 0.0, 0.0), GL.glEdgeFlag(True), GL.glRasterPos3f(-0.2, 0.1, 0.0))),
+    (lambda GL: (GL.glDepthFunc(GL.GL_GREATER), GL.glDepthMask(False), GL.glClearDepth(0.25)),
+     lambda GL: (GL.glDepthFunc(GL.GL_EQUAL), GL.glDepthMask(True), GL.glClearDepth(0.75))),
+    (lambda GL: (GL.glClearColor(0.1, 0.2, 0.3, 0.4), GL.glColorMask(1, 0, 1, 0), GL.glDrawBuffer(GL.GL_BACK)),
+     lambda GL: (GL.glClearColor(0.5, 0.6, 0.7, 0.8), GL.glColorMask(0, 1, 0, 1), GL.glDrawBuffer(GL.GL_FRONT_AND_BACK))),
+    (lambda GL: GL.glReadBuffer(GL.GL_BACK), lambda GL: GL.glReadBuffer(GL.GL_FRONT_LEFT)),
+    (lambda GL: (GL.glCullFace(GL.GL_FRONT), GL.glFrontFace(GL.GL_CW), GL.glPolygonMode(GL.GL_FRONT, GL.GL_LINE),
+                 GL.glPolygonMode(GL.GL_BACK, GL.GL_POINT)),
+     lambda GL: (GL.glCullFace(GL.GL_FRONT_AND_BACK), GL.glFrontFace(GL.GL_CCW),
+                 GL.glPolygonMode(GL.GL_FRONT, GL.GL_POINT), GL.glPolygonMode(GL.GL_BACK, GL.GL_LINE))),
+    (lambda GL: (GL.glLineWidth(2.0), GL.glPointSize(3.0)), lambda GL: (GL.glLineWidth(4.0), GL.glPointSize(5.0))),
+    (lambda GL: _hints(GL, GL.GL_NICEST), lambda GL: _hints(GL, GL.GL_FASTEST)),
+    (lambda GL: GL.glListBase(5), lambda GL: GL.glListBase(9)),
+    (_pixel_store(1), _pixel_store(2)),
+    (lambda GL: (GL.glVertexPointer(2, GL.GL_DOUBLE, 24, _DOUBLES), GL.glNormalPointer(GL.GL_DOUBLE, 32, _DOUBLES),
+                 GL.glColorPointer(3, GL.GL_UNSIGNED_BYTE, 4, _BYTES), GL.glTexCoordPointer(2, GL.GL_DOUBLE, 24, _DOUBLES)),
+     lambda GL: (GL.glVertexPointer(3, GL.GL_FLOAT, 16, _FLOATS), GL.glNormalPointer(GL.GL_FLOAT, 16, _FLOATS),
+                 GL.glColorPointer(4, GL.GL_FLOAT, 20, _FLOATS), GL.glTexCoordPointer(3, GL.GL_FLOAT, 16, _FLOATS))),
+    (lambda GL: GL.glClearStencil(3), lambda GL: GL.glClearStencil(5)),
+    (_caps(True), _caps(False)),
+]
+
+
+def _sized_query(GL, pname, size):
+    out = np.zeros(size, np.float32)
+    value = GL.glGetFloatv(pname, out)
+    # PyOpenGL fills `out` and returns as many values as its own size table says (here 1).
+    return value if np.size(value) == size else out
+
+
+def _queries():
+    """(label, query) for every glGet pname softgl answers, every capability, every light and
+    material parameter."""
+    queries = [(NAME_OF_VALUE[p], lambda GL, p=p: GL.glGetFloatv(p)) for p in sorted(gl_get.GETTERS)
+               if NAME_OF_VALUE[p] not in _NOT_COMPARED | set(_SIZED)]
+    queries += [(name, lambda GL, n=name, k=k: _sized_query(GL, getattr(GL, n), k))
+                for name, k in _SIZED.items() if name not in _NOT_COMPARED]
+    queries += [(name, lambda GL, n=name: GL.glIsEnabled(getattr(GL, n))) for name in _CAPS + _CLIENT_CAPS]
+    for i in range(8):
+        for pname in ("AMBIENT", "DIFFUSE", "SPECULAR", "POSITION", "SPOT_DIRECTION", "SPOT_EXPONENT",
+                      "SPOT_CUTOFF", "CONSTANT_ATTENUATION", "LINEAR_ATTENUATION", "QUADRATIC_ATTENUATION"):
+            queries.append((f"light{i} {pname}",
+                            lambda GL, i=i, p=pname: GL.glGetLightfv(GL.GL_LIGHT0 + i, getattr(GL, f"GL_{p}"))))
+    for face in ("FRONT", "BACK"):
+        for pname in ("AMBIENT", "DIFFUSE", "SPECULAR", "EMISSION", "SHININESS", "COLOR_INDEXES"):
+            queries.append((f"{face} material {pname}",
+                            lambda GL, f=face, p=pname: GL.glGetMaterialfv(getattr(GL, f"GL_{f}"), getattr(GL, f"GL_{p}"))))
+    return queries
+
+
+_QUERIES = _queries()
+
+
+def _sequence(push, pop, mask):
+    return ([a for a, _ in _STATE] + [lambda GL: push(GL)(mask)] + [b for _, b in _STATE]
+            + [lambda GL: pop(GL)()] + [q for _, q in _QUERIES])
+
+
+def _server(mask):
+    return _sequence(lambda GL: GL.glPushAttrib, lambda GL: GL.glPopAttrib, mask)
+
+
+def _client(mask):
+    return _sequence(lambda GL: GL.glPushClientAttrib, lambda GL: GL.glPopClientAttrib, mask)
+
+
+def _compare(ours, mesa, deviations):
+    """Errors of every step and values of every query equal (float32 round-off allowed), except
+    where Mesa deviates from the spec: there softgl has the spec's value and Mesa the one given."""
+    assert [r.error for r in ours] == [r.error for r in mesa]
+    mismatched = []
+    first = len(ours) - len(_QUERIES)
+    for (label, _), a, b in zip(_QUERIES, ours[first:], mesa[first:]):
+        va, vb = np.asarray(a.value, float), np.asarray(b.value, float)
+        if label in deviations:
+            spec, mesa_value = deviations[label]
+            assert (va.tolist(), vb.tolist()) == (spec, mesa_value), label
+        elif va.shape != vb.shape or not np.allclose(va, vb, rtol=1e-5, atol=1e-6):
+            mismatched.append((label, va.tolist(), vb.tolist()))
+    assert not mismatched, mismatched
+
+
+# Where Mesa 22.3 does not restore what the spec's tables put in a group (docs/CONFORMANCE.md):
+# label -> (the spec's value: the one set before the push, Mesa's: the one set after it).
+_NICEST, _FASTEST = 0x1102, 0x1101
+_LIGHT_ENABLES = {f"GL_LIGHT{i}": (1.0, 0.0) for i in range(8)}     # table 6.10: lighting/enable
+_COLOR_SUM = {"GL_COLOR_SUM": (1.0, 0.0)}                            # table 6.13: fog/enable
+_HINTS = {name: (_NICEST, _FASTEST) for name in                      # table 6.34: hint
+          ("GL_GENERATE_MIPMAP_HINT", "GL_FRAGMENT_SHADER_DERIVATIVE_HINT")}
+MESA_DEVIATIONS = {
+    "GL_ENABLE_BIT": {**_LIGHT_ENABLES, **_COLOR_SUM},
+    "GL_FOG_BIT": _COLOR_SUM,
+    "GL_HINT_BIT": _HINTS,
+    "GL_ALL_ATTRIB_BITS": {**_COLOR_SUM, **_HINTS},
+}
+
+
+SERVER_BITS = ["GL_CURRENT_BIT", "GL_POINT_BIT", "GL_LINE_BIT", "GL_POLYGON_BIT", "GL_POLYGON_STIPPLE_BIT",
+               "GL_PIXEL_MODE_BIT", "GL_LIGHTING_BIT", "GL_FOG_BIT", "GL_DEPTH_BUFFER_BIT", "GL_ACCUM_BUFFER_BIT",
+               "GL_STENCIL_BUFFER_BIT", "GL_VIEWPORT_BIT", "GL_TRANSFORM_BIT", "GL_ENABLE_BIT",
+               "GL_COLOR_BUFFER_BIT", "GL_HINT_BIT", "GL_EVAL_BIT", "GL_LIST_BIT", "GL_TEXTURE_BIT",
+               "GL_SCISSOR_BIT", "GL_MULTISAMPLE_BIT", "GL_ALL_ATTRIB_BITS"]
+CLIENT_BITS = ["GL_CLIENT_PIXEL_STORE_BIT", "GL_CLIENT_VERTEX_ARRAY_BIT", "GL_CLIENT_ALL_ATTRIB_BITS"]
+
+
+@pytest.mark.parametrize("bit", SERVER_BITS + ["none"])
+def test_every_group_restores_what_mesa_restores(bit):
+    require_mesa()
+    mask = 0 if bit == "none" else int(_C[bit])
+    ours, mesa = softgl_run(_server(mask)), mesa_run(_server(mask))
+    _compare(ours, mesa, MESA_DEVIATIONS.get(bit, {}))
+
+
+@pytest.mark.parametrize("bit", CLIENT_BITS + ["none"])
+def test_every_client_group_restores_what_mesa_restores(bit):
+    require_mesa()
+    mask = 0 if bit == "none" else int(_C[bit])
+    ours, mesa = softgl_run(_client(mask)), mesa_run(_client(mask))
+    _compare(ours, mesa, {})
+
+
+# State the sequence above cannot change (limits, stack depths after balanced pushes, display
+# list compilation, render mode and feedback buffer, the GL_SINGLE_COLOR secondary colours).
+_UNCHANGED = {
+    "GL_MAX_LIGHTS", "GL_MAX_MODELVIEW_STACK_DEPTH", "GL_MAX_PROJECTION_STACK_DEPTH",
+    "GL_MAX_TEXTURE_STACK_DEPTH", "GL_MAX_VIEWPORT_DIMS", "GL_MAX_ATTRIB_STACK_DEPTH",
+    "GL_MAX_CLIENT_ATTRIB_STACK_DEPTH", "GL_MAX_LIST_NESTING", "GL_ATTRIB_STACK_DEPTH",
+    "GL_CLIENT_ATTRIB_STACK_DEPTH", "GL_LIST_INDEX", "GL_LIST_MODE", "GL_RENDER_MODE",
+    "GL_FEEDBACK_BUFFER_SIZE", "GL_FEEDBACK_BUFFER_TYPE", "GL_RED_BITS", "GL_GREEN_BITS", "GL_BLUE_BITS",
+    "GL_ALPHA_BITS", "GL_DEPTH_BITS", "GL_STENCIL_BITS", "GL_SUBPIXEL_BITS", "GL_RGBA_MODE", "GL_INDEX_MODE",
+    "GL_DOUBLEBUFFER", "GL_CURRENT_RASTER_INDEX", "GL_CURRENT_SECONDARY_COLOR",
+    "GL_CURRENT_RASTER_POSITION_VALID", "GL_ACCUM_RED_BITS", "GL_ACCUM_GREEN_BITS", "GL_ACCUM_BLUE_BITS",
+    "GL_ACCUM_ALPHA_BITS",
+}
+
+
+def test_the_sequence_changes_every_query_it_can():
+    """Guards the test above: each query's value after the `a` setters differs from a fresh
+    context's, and after the `b` setters from that (all measured on Mesa), so a query softgl
+    adds without setters here fails until this module sets its state."""
+    require_mesa()
+    queries = [q for _, q in _QUERIES]
+    fresh = mesa_run(queries)
+    after_a = mesa_run([a for a, _ in _STATE] + queries)[-len(_QUERIES):]
+    after_b = mesa_run(_server(0))[-len(_QUERIES):]
+    for before, after in ((fresh, after_a), (after_a, after_b)):
+        same = {label for (label, _), x, y in zip(_QUERIES, before, after)
+                if np.array_equal(np.asarray(x.value, float), np.asarray(y.value, float))}
+        assert same == _UNCHANGED
+
+
+def test_issue_9_sequences_match_mesa():
+    """The three sequences of issue 9 (section 5), each checked against Mesa and the spec."""
+    require_mesa()
+    steps = [
+        lambda GL: (GL.glDisable(GL.GL_DITHER), GL.glPushAttrib(GL.GL_ENABLE_BIT), GL.glEnable(GL.GL_DITHER),
+                    GL.glPopAttrib(), GL.glIsEnabled(GL.GL_DITHER))[-1],
+        lambda GL: (GL.glPushClientAttrib(GL.GL_CLIENT_PIXEL_STORE_BIT), GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1),
+                    GL.glPopClientAttrib(), GL.glGetIntegerv(GL.GL_UNPACK_ALIGNMENT))[-1],
+        lambda GL: (GL.glRasterPos2f(0.5, 0.5), GL.glPushAttrib(GL.GL_CURRENT_BIT), GL.glRasterPos2f(-0.5, -0.5),
+                    GL.glPopAttrib(), GL.glGetFloatv(GL.GL_CURRENT_RASTER_POSITION))[-1],
+    ]
+    ours, mesa = softgl_run(steps), mesa_run(steps)
+    assert [r.error for r in ours] == [r.error for r in mesa] == [0, 0, 0]
+    # Spec: dithering disabled again, alignment back to its initial 4, the raster position of
+    # (0.5, 0.5) in the 64 x 64 viewport: window (48, 48), z 0.5, w 1.
+    expected = [0, 4, [48.0, 48.0, 0.5, 1.0]]
+    for a, b, value in zip(ours, mesa, expected):
+        assert np.asarray(a.value).tolist() == np.asarray(b.value).tolist() == value
+
+
+def test_imaging_capabilities_are_invalid_enums_as_in_mesa():
+    require_mesa()
+    steps = [lambda GL, n=name: (GL.glEnable(getattr(GL, n)), GL.glIsEnabled(getattr(GL, n)))[-1] for name in _IMAGING]
+    ours, mesa = softgl_run(steps), mesa_run(steps)
+    # Section 3.6.2: the imaging subset's enums are errors where ARB_imaging is not offered.
+    assert [r.error for r in ours] == [r.error for r in mesa] == [0x500] * len(_IMAGING)
+    assert [r.value for r in ours] == [r.value for r in mesa] == [0] * len(_IMAGING)

@@ -16,7 +16,7 @@ from .enums import CONSTANTS as C
 from .gl_lighting import COLOR_MATERIAL_MODES, FACES, SHADE_MODELS
 from .gl_matrix import MATRIX_MODES
 from .gl_feedback import FEEDBACK_TYPES, RENDER_MODES
-from .gl_raster import CULL_MODES, DEPTH_FUNCS, POLYGON_MODES, is_enabled
+from .gl_raster import COLOR_BUFFERS, CULL_MODES, DEPTH_FUNCS, HINT_MODES, HINT_TARGETS, POLYGON_MODES, is_enabled
 
 
 def _enum_of(table: dict, value) -> int:
@@ -47,6 +47,16 @@ def _client(array: str, what: str):
     return get
 
 
+def _color_buffer(ctx, name):
+    if name is None:   # section 4.2.1: the back buffer when there is one
+        return C["GL_BACK"] if getattr(ctx, "double_buffered", False) else C["GL_FRONT"]
+    return _enum_of(COLOR_BUFFERS, name)
+
+
+def _hint(name: str):
+    return lambda ctx: (_enum_of(HINT_MODES, getattr(ctx.state.hints, name)), "enum")
+
+
 _GETTERS = {
     "GL_MODELVIEW_MATRIX": _matrix("modelview"),
     "GL_PROJECTION_MATRIX": _matrix("projection"),
@@ -60,6 +70,8 @@ _GETTERS = {
     "GL_MATRIX_MODE": lambda ctx: (_enum_of(MATRIX_MODES, ctx.state.matrix_mode), "enum"),
     "GL_VIEWPORT": lambda ctx: (ctx.state.raster.viewport, "int"),
     "GL_MAX_VIEWPORT_DIMS": lambda ctx: (D.MAX_VIEWPORT_DIMS, "int"),
+    "GL_ALIASED_LINE_WIDTH_RANGE": lambda ctx: (D.ALIASED_WIDTH_RANGE, "float"),
+    "GL_ALIASED_POINT_SIZE_RANGE": lambda ctx: (D.ALIASED_WIDTH_RANGE, "float"),
     "GL_DEPTH_RANGE": lambda ctx: (ctx.state.raster.depth_range, "color"),
     "GL_MAX_LIGHTS": lambda ctx: (D.MAX_LIGHTS, "int"),
     "GL_SHADE_MODEL": lambda ctx: (_enum_of(SHADE_MODELS, ctx.state.raster.shade_model), "enum"),
@@ -114,7 +126,9 @@ _GETTERS = {
     "GL_LIST_INDEX": lambda ctx: (ctx.compiling_list.name if ctx.compiling_list else 0, "int"),
     "GL_LIST_MODE": lambda ctx: ((C["GL_COMPILE_AND_EXECUTE"] if ctx.compiling_list.execute else C["GL_COMPILE"])
                                  if ctx.compiling_list else 0, "enum"),
-    "GL_LIST_BASE": lambda ctx: (getattr(ctx, "list_base", 0), "int"),
+    "GL_LIST_BASE": lambda ctx: (ctx.state.list_base, "int"),
+    "GL_DRAW_BUFFER": lambda ctx: (_color_buffer(ctx, ctx.state.draw_buffer), "enum"),
+    "GL_READ_BUFFER": lambda ctx: (_color_buffer(ctx, ctx.state.read_buffer), "enum"),
     "GL_MAX_LIST_NESTING": lambda ctx: (64, "int"),
     "GL_ATTRIB_STACK_DEPTH": lambda ctx: (len(ctx.attrib_stack), "int"),
     "GL_MAX_ATTRIB_STACK_DEPTH": lambda ctx: (16, "int"),
@@ -128,6 +142,7 @@ _GETTERS = {
     "GL_MAX_ELEMENTS_INDICES": lambda ctx: (1 << 30, "int"),
 }
 GETTERS = {int(C[name]): getter for name, getter in _GETTERS.items()}
+GETTERS.update({target: _hint(name) for target, name in HINT_TARGETS.items()})
 
 
 def _query(ctx, pname):

@@ -102,14 +102,14 @@ def glCallLists(ctx, *args):
             names = np.frombuffer(lists, dtype=dtype)[:int(n)]
         else:
             names = np.asarray(lists, dtype=dtype).ravel()[:int(n)]
-    base = getattr(ctx, "list_base", 0)
+    base = ctx.state.list_base
     for name in names.astype(np.int64).tolist():
         execute_list(ctx, base + name)
 
 
 @command
 def glListBase(ctx, base):
-    ctx.list_base = int(base)
+    ctx.state.list_base = int(base)
 
 
 @command

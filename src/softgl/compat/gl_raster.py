@@ -2,6 +2,8 @@
 and strings (GL 2.1 sections 2.11.1, 2.5, 3.5.1, 4.1.5, 4.2, 4.3.2, 6.1)."""
 from __future__ import annotations
 
+from dataclasses import fields
+
 import numpy as np
 
 from ..state import defaults as D
@@ -10,30 +12,14 @@ from .core import command, invalid_enum, invalid_operation, invalid_value, looku
 from .enums import CONSTANTS as C
 from .enums import table
 from .gl_lighting import LIGHTS, update_color_material
+from ..state.enables import Enables
 
 # Capabilities with an effect on softgl's images, by where they live in the state.
 _STATE_CAPS = table(LIGHTING="lighting", NORMALIZE="normalize", RESCALE_NORMAL="rescale_normal")
 _RASTER_CAPS = table(DEPTH_TEST="depth_test", CULL_FACE="cull_face")
 # Capabilities GL accepts that softgl records (glIsEnabled answers) but does not apply; see
-# docs/CONFORMANCE.md. GL_DITHER and GL_MULTISAMPLE start enabled (table 6.x).
-_RECORDED_CAPS = {int(C[n]) for n in (
-    "GL_ALPHA_TEST", "GL_AUTO_NORMAL", "GL_BLEND", "GL_COLOR_LOGIC_OP", "GL_COLOR_SUM",
-    "GL_COLOR_TABLE", "GL_CONVOLUTION_1D", "GL_CONVOLUTION_2D", "GL_DITHER", "GL_FOG",
-    "GL_HISTOGRAM", "GL_INDEX_LOGIC_OP", "GL_LINE_SMOOTH", "GL_LINE_STIPPLE", "GL_MINMAX",
-    "GL_MULTISAMPLE", "GL_POINT_SMOOTH", "GL_POINT_SPRITE", "GL_POLYGON_OFFSET_FILL",
-    "GL_POLYGON_OFFSET_LINE", "GL_POLYGON_OFFSET_POINT", "GL_POLYGON_SMOOTH", "GL_POLYGON_STIPPLE",
-    "GL_POST_COLOR_MATRIX_COLOR_TABLE", "GL_POST_CONVOLUTION_COLOR_TABLE",
-    "GL_SAMPLE_ALPHA_TO_COVERAGE", "GL_SAMPLE_ALPHA_TO_ONE", "GL_SAMPLE_COVERAGE", "GL_SCISSOR_TEST",
-    "GL_SEPARABLE_2D", "GL_STENCIL_TEST", "GL_TEXTURE_1D", "GL_TEXTURE_2D", "GL_TEXTURE_3D",
-    "GL_TEXTURE_CUBE_MAP", "GL_TEXTURE_GEN_Q", "GL_TEXTURE_GEN_R", "GL_TEXTURE_GEN_S",
-    "GL_TEXTURE_GEN_T", "GL_VERTEX_PROGRAM_POINT_SIZE", "GL_VERTEX_PROGRAM_TWO_SIDE",
-    "GL_MAP1_COLOR_4", "GL_MAP1_INDEX", "GL_MAP1_NORMAL", "GL_MAP1_TEXTURE_COORD_1",
-    "GL_MAP1_TEXTURE_COORD_2", "GL_MAP1_TEXTURE_COORD_3", "GL_MAP1_TEXTURE_COORD_4",
-    "GL_MAP1_VERTEX_3", "GL_MAP1_VERTEX_4", "GL_MAP2_COLOR_4", "GL_MAP2_INDEX", "GL_MAP2_NORMAL",
-    "GL_MAP2_TEXTURE_COORD_1", "GL_MAP2_TEXTURE_COORD_2", "GL_MAP2_TEXTURE_COORD_3",
-    "GL_MAP2_TEXTURE_COORD_4", "GL_MAP2_VERTEX_3", "GL_MAP2_VERTEX_4",
-    *[f"GL_CLIP_PLANE{i}" for i in range(6)])}
-INITIALLY_ENABLED = {int(C["GL_DITHER"]), int(C["GL_MULTISAMPLE"])}
+# docs/CONFORMANCE.md. Their state, initial values and attribute groups: state/enables.py.
+_RECORDED_CAPS = {int(C["GL_" + f.name.upper()]): f.name for f in fields(Enables)}
 GL_COLOR_MATERIAL = int(C["GL_COLOR_MATERIAL"])
 
 
@@ -55,10 +41,7 @@ def _set_cap(ctx, cap, enabled: bool) -> None:
             # Section 2.14.3: from the moment it is enabled, the material follows the current colour.
             update_color_material(ctx)
     elif cap in _RECORDED_CAPS:
-        (state.raster.other_enables.add if enabled else state.raster.other_enables.discard)(cap)
-        ctx.disabled_defaults = getattr(ctx, "disabled_defaults", set())
-        if cap in INITIALLY_ENABLED:
-            (ctx.disabled_defaults.discard if enabled else ctx.disabled_defaults.add)(cap)
+        setattr(state.enables, _RECORDED_CAPS[cap], enabled)
     else:
         raise invalid_enum("bad capability")
 
@@ -76,13 +59,9 @@ def is_enabled(ctx, cap) -> bool:
     if cap == GL_COLOR_MATERIAL:
         return state.color_material.enabled
     if cap in CLIENT_STATES:
-        name = CLIENT_STATES[cap]
-        array = getattr(state.client, name, None)
-        return array.enabled if array is not None else name in getattr(ctx, "other_client_states", set())
+        return getattr(state.client, CLIENT_STATES[cap]).enabled
     if cap in _RECORDED_CAPS:
-        if cap in INITIALLY_ENABLED:
-            return cap not in getattr(ctx, "disabled_defaults", set())
-        return cap in state.raster.other_enables
+        return getattr(state.enables, _RECORDED_CAPS[cap])
     raise invalid_enum("bad capability")
 
 
@@ -327,40 +306,37 @@ def glGetString(ctx, name):
     return lookup(_strings(), name, "bad string name")
 
 
-_HINT_TARGETS = {int(C[n]) for n in ("GL_PERSPECTIVE_CORRECTION_HINT", "GL_POINT_SMOOTH_HINT",
-                                      "GL_LINE_SMOOTH_HINT", "GL_POLYGON_SMOOTH_HINT", "GL_FOG_HINT",
-                                      "GL_GENERATE_MIPMAP_HINT", "GL_TEXTURE_COMPRESSION_HINT",
-                                      "GL_FRAGMENT_SHADER_DERIVATIVE_HINT")}
-_HINT_MODES = {int(C[n]) for n in ("GL_FASTEST", "GL_NICEST", "GL_DONT_CARE")}
+HINT_TARGETS = table(PERSPECTIVE_CORRECTION_HINT="perspective_correction", POINT_SMOOTH_HINT="point_smooth",
+                     LINE_SMOOTH_HINT="line_smooth", POLYGON_SMOOTH_HINT="polygon_smooth", FOG_HINT="fog",
+                     GENERATE_MIPMAP_HINT="generate_mipmap", TEXTURE_COMPRESSION_HINT="texture_compression",
+                     FRAGMENT_SHADER_DERIVATIVE_HINT="fragment_shader_derivative")
+HINT_MODES = table(FASTEST="fastest", NICEST="nicest", DONT_CARE="dont_care")
 
 
 @command
 def glHint(ctx, target, mode):
     # Hints are accepted and recorded; softgl always renders the one exact way.
-    if int(target) not in _HINT_TARGETS or int(mode) not in _HINT_MODES:
-        raise invalid_enum("bad hint")
-    ctx.hints = getattr(ctx, "hints", {})
-    ctx.hints[int(target)] = int(mode)
+    target = lookup(HINT_TARGETS, target, "bad hint target")
+    setattr(ctx.state.hints, target, lookup(HINT_MODES, mode, "bad hint mode"))
 
 
-_DRAW_BUFFERS = {int(C[n]) for n in ("GL_NONE", "GL_FRONT", "GL_BACK", "GL_FRONT_LEFT", "GL_BACK_LEFT",
-                                      "GL_FRONT_RIGHT", "GL_BACK_RIGHT", "GL_LEFT", "GL_RIGHT",
-                                      "GL_FRONT_AND_BACK")}
+COLOR_BUFFERS = table(NONE="none", FRONT="front", BACK="back", FRONT_LEFT="front_left", BACK_LEFT="back_left",
+                      FRONT_RIGHT="front_right", BACK_RIGHT="back_right", LEFT="left", RIGHT="right",
+                      FRONT_AND_BACK="front_and_back")
 
 
 @command
 def glDrawBuffer(ctx, mode):
     # One colour buffer: every accepted buffer names it.
-    if int(mode) not in _DRAW_BUFFERS:
-        raise invalid_enum("bad draw buffer")
-    ctx.draw_buffer = int(mode)
+    ctx.state.draw_buffer = lookup(COLOR_BUFFERS, mode, "bad draw buffer")
 
 
 @command
 def glReadBuffer(ctx, mode):
-    if int(mode) not in _DRAW_BUFFERS or int(mode) == C["GL_NONE"]:
+    mode = lookup(COLOR_BUFFERS, mode, "bad read buffer")
+    if mode == "none":
         raise invalid_enum("bad read buffer")
-    ctx.read_buffer = int(mode)
+    ctx.state.read_buffer = mode
 
 
 __all__ = [n for n in dir() if n.startswith("gl")]

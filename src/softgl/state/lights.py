@@ -13,6 +13,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import defaults as D
+from .attrib import groups
+
+LIGHTING = groups("lighting")
 
 
 def _vec(values) -> np.ndarray:
@@ -22,17 +25,17 @@ def _vec(values) -> np.ndarray:
 @dataclass
 class Light:
     """One light source. Vectors are float64 numpy arrays; positions in eye coordinates."""
-    ambient: np.ndarray = field(default_factory=lambda: _vec(D.LIGHT_AMBIENT))
-    diffuse: np.ndarray = field(default_factory=lambda: _vec(D.LIGHTN_DIFFUSE))
-    specular: np.ndarray = field(default_factory=lambda: _vec(D.LIGHTN_SPECULAR))
-    position: np.ndarray = field(default_factory=lambda: _vec(D.LIGHT_POSITION))    # (4,) eye
-    spot_direction: np.ndarray = field(default_factory=lambda: _vec(D.SPOT_DIRECTION))  # (3,) eye
-    spot_exponent: float = D.SPOT_EXPONENT
-    spot_cutoff: float = D.SPOT_CUTOFF
-    constant_attenuation: float = D.CONSTANT_ATTENUATION
-    linear_attenuation: float = D.LINEAR_ATTENUATION
-    quadratic_attenuation: float = D.QUADRATIC_ATTENUATION
-    enabled: bool = False
+    ambient: np.ndarray = field(default_factory=lambda: _vec(D.LIGHT_AMBIENT), metadata=LIGHTING)
+    diffuse: np.ndarray = field(default_factory=lambda: _vec(D.LIGHTN_DIFFUSE), metadata=LIGHTING)
+    specular: np.ndarray = field(default_factory=lambda: _vec(D.LIGHTN_SPECULAR), metadata=LIGHTING)
+    position: np.ndarray = field(default_factory=lambda: _vec(D.LIGHT_POSITION), metadata=LIGHTING)    # (4,) eye
+    spot_direction: np.ndarray = field(default_factory=lambda: _vec(D.SPOT_DIRECTION), metadata=LIGHTING)  # (3,) eye
+    spot_exponent: float = field(default=D.SPOT_EXPONENT, metadata=LIGHTING)
+    spot_cutoff: float = field(default=D.SPOT_CUTOFF, metadata=LIGHTING)
+    constant_attenuation: float = field(default=D.CONSTANT_ATTENUATION, metadata=LIGHTING)
+    linear_attenuation: float = field(default=D.LINEAR_ATTENUATION, metadata=LIGHTING)
+    quadratic_attenuation: float = field(default=D.QUADRATIC_ATTENUATION, metadata=LIGHTING)
+    enabled: bool = field(default=False, metadata=groups("lighting", "enable"))
 
     @classmethod
     def default(cls, index: int) -> "Light":

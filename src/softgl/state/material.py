@@ -6,6 +6,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from . import defaults as D
+from .attrib import groups
 
 # The material properties glColorMaterial can make follow the current colour.
 COLOR_MATERIAL_MODES = ("ambient", "diffuse", "specular", "emission", "ambient_and_diffuse")
@@ -33,9 +34,9 @@ class Material:
 
 @dataclass
 class ColorMaterial:
-    enabled: bool = False
-    face: str = D.COLOR_MATERIAL_FACE      # one of FACES
-    mode: str = D.COLOR_MATERIAL_MODE      # one of COLOR_MATERIAL_MODES
+    enabled: bool = field(default=False, metadata=groups("lighting", "enable"))
+    face: str = field(default=D.COLOR_MATERIAL_FACE, metadata=groups("lighting"))      # one of FACES
+    mode: str = field(default=D.COLOR_MATERIAL_MODE, metadata=groups("lighting"))      # one of COLOR_MATERIAL_MODES
 
     def tracked(self, face: str) -> tuple[str, ...]:
         """Material fields of `face` ('front' or 'back') that follow the current colour."""

@@ -1,9 +1,8 @@
 """The current raster position (GL 2.1 section 2.13, table 6.5) and the pixel store modes
 (section 3.6.1, table 6.14), kept per context.
 
-softgl.Context does not create these: softgl.compat.gl_pixels attaches them lazily (see
-`raster_pos_of` / `pixel_store_of`), so contexts that never draw bitmaps carry nothing extra.
-Values are stored as float32, as Mesa keeps them (GLfloat): glBitmap's advance accumulates in
+Both are fields of GLState (state/context.py), so glPushAttrib(GL_CURRENT_BIT) and
+glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT) save them like any other state. Values are stored as float32, as Mesa keeps them (GLfloat): glBitmap's advance accumulates in
 float32 and glGet reads the same numbers back.
 """
 from __future__ import annotations
@@ -50,16 +49,10 @@ class PixelStores:
 
 
 def raster_pos_of(ctx) -> RasterPos:
-    """ctx's raster position, created with GL's initial values on first use."""
-    state = getattr(ctx, "raster_pos", None)
-    if state is None:
-        state = ctx.raster_pos = RasterPos()
-    return state
+    """ctx's raster position."""
+    return ctx.state.raster_pos
 
 
 def pixel_store_of(ctx) -> PixelStores:
-    """ctx's pixel store modes, created with GL's initial values on first use."""
-    state = getattr(ctx, "pixel_store", None)
-    if state is None:
-        state = ctx.pixel_store = PixelStores()
-    return state
+    """ctx's pixel store modes."""
+    return ctx.state.pixel_store
