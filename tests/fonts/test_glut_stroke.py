@@ -131,6 +131,9 @@ def test_metrics_by_hand():
     assert GLUT.glutStrokeWidth(mono, -5) == 0
     with pytest.raises(ValueError):
         fonts.glut_stroke.font_of(GLUT.GLUT_BITMAP_8_BY_13)
+    for bad in (float("nan"), 65.0, "AB", None):      # PyOpenGL's c_int refuses these too
+        with pytest.raises(TypeError, match="^softgl: a GLUT character is an int"):
+            GLUT.glutStrokeWidth(mono, bad)
 
 
 def test_string_translates_the_modelview():

@@ -17,6 +17,7 @@ from __future__ import annotations
 import base64
 import ctypes
 import functools
+import numbers
 import zlib
 from typing import Any, NamedTuple
 
@@ -73,7 +74,13 @@ def font_of(font: Any) -> BitmapFont:
 
 
 def _code(ch: Any) -> int:
-    return ord(ch) if isinstance(ch, (str, bytes)) else int(ch)
+    """A GLUT character: an int (freeglut's C int) or a 1-character string; anything else is
+    refused, as PyOpenGL's ctypes int argument refuses it (floats, NaN included)."""
+    if isinstance(ch, (str, bytes)) and len(ch) == 1:
+        return ord(ch)
+    if isinstance(ch, numbers.Integral):
+        return int(ch)
+    raise TypeError(f"softgl: a GLUT character is an int or a 1-character string, not {ch!r}")
 
 
 def _text(s: Any) -> bytes:
