@@ -318,6 +318,24 @@ def test_mp4_without_imageio_ffmpeg_names_the_extra(tmp_path):
     assert not (tmp_path / "a.mp4").exists() and _partials(tmp_path) == []
 
 
+def test_run_mp4_without_imageio_ffmpeg_names_the_extra_before_running(tmp_path):
+    import subprocess
+    import sys
+
+    marker = tmp_path / "ran"
+    prog = tmp_path / "prog.py"
+    prog.write_text(f"open({str(marker)!r}, 'w').close()\n")
+    program = ("import sys; sys.modules['imageio_ffmpeg'] = None\n"
+               "from softgl import cli; import softgl.commands\n"
+               f"sys.exit(cli.main(['run', '--out', {str(tmp_path / 'a.mp4')!r}, {str(prog)!r}]))")
+    done = subprocess.run([sys.executable, "-c", program], capture_output=True, text=True)
+    assert done.returncode == 2
+    assert done.stderr.strip().splitlines()[-1] == ("softgl run: error: argument --out: MP4 output needs "
+                                                    "imageio-ffmpeg: pip install 'softgl[mp4]'")
+    assert "Traceback" not in done.stderr
+    assert not marker.exists() and not (tmp_path / "a.mp4").exists()
+
+
 def test_ctrl_c_with_jobs_exits_130_and_leaves_no_process(tmp_path):
     import os
     import signal

@@ -93,6 +93,12 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
                 parser.error(f"argument --out: {str(out)!r} is a directory")
             if not out.parent.is_dir():
                 parser.error(f"argument --out: directory {str(out.parent)!r} does not exist")
+            from softgl.output.animation import MissingExtraError, require_extras
+
+            try:
+                require_extras(out)
+            except MissingExtraError as exc:
+                parser.error(f"argument --out: {exc}")
         elif out.exists() and not out.is_dir():
             parser.error(f"argument --out: {str(out)!r} is a file; give a directory or FILE.gif / FILE.mp4")
     explicit_file_options = (args.out is not None or args.frames is not None or bool(args.events)

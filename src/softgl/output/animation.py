@@ -295,6 +295,13 @@ class MissingExtraError(RuntimeError):
     """An optional dependency (a pip extra of softgl) is not installed; the message names it."""
 
 
+def require_extras(path: Path | str) -> None:
+    """Raise MissingExtraError (naming the pip extra) when writing ``path``'s format needs a
+    package that is not installed: for a command to say so before it renders anything."""
+    if Path(path).suffix.lower() == ".mp4":
+        _require_ffmpeg()
+
+
 def write_animation(frames: Iterable[np.ndarray], path: Path | str, fps: float) -> Path:
     """Write ``frames`` (any iterable: a list, or :func:`iter_frames` to stream them) as a GIF
     or MP4, chosen by ``path``'s extension (see FORMATS), replacing ``path`` only when done."""
