@@ -5,28 +5,36 @@ from __future__ import annotations
 
 import functools
 import inspect
+import threading
 
 from . import errors
 from .errors import GLError, NoContextError, Signal
 
-_current = None
+class _CurrentContext(threading.local):
+    """The current context of each thread, as in GL (and PyOpenGL): a context made current
+    in one thread is not current in another."""
+
+    ctx = None
+
+
+_current = _CurrentContext()
 
 
 def current():
     """The current context; raises NoContextError (one clear line) when there is none."""
-    if _current is None:
-        raise NoContextError("no current softgl context: create one with softgl.Context(width, height) "
-                             "or glutCreateWindow() before calling GL commands")
-    return _current
+    ctx = _current.ctx
+    if ctx is None:
+        raise NoContextError("no current softgl context in this thread: create one with "
+                             "softgl.Context(width, height) or glutCreateWindow() before calling GL commands")
+    return ctx
 
 
 def make_current(ctx) -> None:
-    global _current
-    _current = ctx
+    _current.ctx = ctx
 
 
 def get_current_or_none():
-    return _current
+    return _current.ctx
 
 
 def _error_checking() -> bool:
@@ -110,7 +118,7 @@ def command(func=None, *, inside_begin_end: bool = False, error_result=None, flu
         def gl_command(*args):
             if limit is not None and len(args) > limit:
                 args = args[:limit]
-            ctx = _current if _current is not None else current()
+            ctx = _current.ctx or current()
             if compiled and ctx.compiling_list is not None and record_in_list(ctx, gl_command, args):
                 return error_result
             if ctx.in_begin_end:

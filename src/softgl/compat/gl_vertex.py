@@ -116,7 +116,7 @@ def glEnd():
 # --- per-vertex attributes ---------------------------------------------------------------
 
 def _vertex(x, y, z, w, size=4):
-    ctx = core._current if core._current is not None else core.current()
+    ctx = core._current.ctx or core.current()
     if ctx.compiling_list is not None and core.record_in_list(ctx, _vertex, (x, y, z, w, size)):
         return
     recorder = ctx.recorder
@@ -134,7 +134,7 @@ def _vertex(x, y, z, w, size=4):
 
 
 def _set_color(rgba):
-    ctx = core._current if core._current is not None else core.current()
+    ctx = core._current.ctx or core.current()
     if ctx.compiling_list is not None and core.record_in_list(ctx, _set_color, (rgba,)):
         return
     ctx.state.current_color = rgba
@@ -143,14 +143,14 @@ def _set_color(rgba):
 
 
 def _set_normal(n):
-    ctx = core._current if core._current is not None else core.current()
+    ctx = core._current.ctx or core.current()
     if ctx.compiling_list is not None and core.record_in_list(ctx, _set_normal, (n,)):
         return
     ctx.state.current_normal = n
 
 
 def _set_edge_flag(flag: bool):
-    ctx = core._current if core._current is not None else core.current()
+    ctx = core._current.ctx or core.current()
     if ctx.compiling_list is not None and core.record_in_list(ctx, _set_edge_flag, (flag,)):
         return
     ctx.state.current_edge_flag = flag
@@ -261,7 +261,7 @@ def glVertex3f(x, y, z, *_ignored):
     # The hottest call of immediate mode: the common case inline, everything else (display
     # lists, edge flags, the first vertex of a batch) through _vertex. Coordinates are
     # converted, and checked, all at once at glEnd.
-    ctx = core._current or core.current()
+    ctx = core._current.ctx or core.current()
     recorder = ctx.recorder
     if recorder is None or recorder.slow:
         return _vertex(x, y, z, 1.0, 3)
@@ -272,7 +272,7 @@ def glVertex3f(x, y, z, *_ignored):
 
 
 def glNormal3f(nx, ny, nz, *_ignored):
-    ctx = core._current or core.current()
+    ctx = core._current.ctx or core.current()
     if ctx.compiling_list is not None:
         return _set_normal((float(nx), float(ny), float(nz)))
     ctx.state.current_normal = (float(nx), float(ny), float(nz))
