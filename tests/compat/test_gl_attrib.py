@@ -342,18 +342,18 @@ def test_every_client_group_restores_what_mesa_restores(bit):
     _compare(ours, mesa, {})
 
 
-# State the sequence above cannot change (limits, stack depths after balanced pushes, display
-# list compilation, render mode and feedback buffer, the GL_SINGLE_COLOR secondary colours).
+# State the sequence above cannot change: implementation limits and buffer sizes, stack depths
+# after balanced pushes, display list compilation, render mode and feedback buffer, the colour
+# index, the validity of a raster position that stays inside the view volume.
+def _is_limit(label: str) -> bool:
+    return (label.startswith(("GL_MAX_", "GL_ALIASED_", "GL_SMOOTH_")) or label.endswith("_BITS")
+            or label in ("GL_RGBA_MODE", "GL_INDEX_MODE", "GL_DOUBLEBUFFER"))
+
+
 _UNCHANGED = {
-    "GL_MAX_LIGHTS", "GL_MAX_MODELVIEW_STACK_DEPTH", "GL_MAX_PROJECTION_STACK_DEPTH",
-    "GL_MAX_TEXTURE_STACK_DEPTH", "GL_MAX_VIEWPORT_DIMS", "GL_MAX_ATTRIB_STACK_DEPTH",
-    "GL_MAX_CLIENT_ATTRIB_STACK_DEPTH", "GL_MAX_LIST_NESTING", "GL_ATTRIB_STACK_DEPTH",
-    "GL_CLIENT_ATTRIB_STACK_DEPTH", "GL_LIST_INDEX", "GL_LIST_MODE", "GL_RENDER_MODE",
-    "GL_FEEDBACK_BUFFER_SIZE", "GL_FEEDBACK_BUFFER_TYPE", "GL_RED_BITS", "GL_GREEN_BITS", "GL_BLUE_BITS",
-    "GL_ALPHA_BITS", "GL_DEPTH_BITS", "GL_STENCIL_BITS", "GL_SUBPIXEL_BITS", "GL_RGBA_MODE", "GL_INDEX_MODE",
-    "GL_DOUBLEBUFFER", "GL_CURRENT_RASTER_INDEX", "GL_CURRENT_SECONDARY_COLOR",
-    "GL_CURRENT_RASTER_POSITION_VALID", "GL_ACCUM_RED_BITS", "GL_ACCUM_GREEN_BITS", "GL_ACCUM_BLUE_BITS",
-    "GL_ACCUM_ALPHA_BITS",
+    "GL_ATTRIB_STACK_DEPTH", "GL_CLIENT_ATTRIB_STACK_DEPTH", "GL_LIST_INDEX", "GL_LIST_MODE", "GL_RENDER_MODE",
+    "GL_FEEDBACK_BUFFER_SIZE", "GL_FEEDBACK_BUFFER_TYPE", "GL_CURRENT_RASTER_INDEX", "GL_CURRENT_SECONDARY_COLOR",
+    "GL_CURRENT_RASTER_POSITION_VALID",
 }
 
 
@@ -367,8 +367,8 @@ def test_the_sequence_changes_every_query_it_can():
     after_a = mesa_run([a for a, _ in _STATE] + queries)[-len(_QUERIES):]
     after_b = mesa_run(_server(0))[-len(_QUERIES):]
     for before, after in ((fresh, after_a), (after_a, after_b)):
-        same = {label for (label, _), x, y in zip(_QUERIES, before, after)
-                if np.array_equal(np.asarray(x.value, float), np.asarray(y.value, float))}
+        same = {label for (label, _), x, y in zip(_QUERIES, before, after) if not _is_limit(label)
+                and np.array_equal(np.asarray(x.value, float), np.asarray(y.value, float))}
         assert same == _UNCHANGED
 
 
