@@ -84,7 +84,7 @@ def test_imports_resolve_to_softgl(tmp_path: Path) -> None:
     # PyOpenGL's null function pointers are false ("if glGenBuffers:" probes) and raise when called
     assert r["null_is_false"] and r["implemented_is_true"]
     assert r["null_call"].startswith("softgl: glAccum is not implemented")
-    assert "OpenGL.GL.shaders" in r["shaders"] and "softgl run provides" in r["shaders"]
+    assert r["shaders"] == "OpenGL.GL.shaders is not implemented by softgl (GLSL shaders: compileShader, compileProgram)"
     assert r["argv"][1:] == ["--size", "3"] and r["argv"][0].endswith("probe_imports.py")
 
 

@@ -36,6 +36,7 @@ import softgl
 from . import shim
 from .clock import VirtualClock, patched_time
 from .events import Event
+from .submodules import UnimplementedModule
 
 ANIMATION_SUFFIXES = (".gif", ".mp4")
 _SOFTGL_DIR = Path(softgl.__file__).resolve().parent
@@ -169,14 +170,20 @@ def program_traceback(exc: BaseException) -> list[str]:
     return [line.rstrip("\n") for chunk in traceback.format_list(frames) for line in chunk.splitlines()]
 
 
+def _program_line(exc: BaseException) -> list[str]:
+    """The program's line that raised ``exc`` (as traceback prints it: file and line, then the source)."""
+    frames = [fs for fs in traceback.extract_tb(exc.__traceback__) if _outside_softgl(fs)]
+    if not frames:
+        return []
+    return [ln.rstrip("\n") for ln in traceback.format_list(frames[-1:])[0].splitlines()]
+
+
 def _program_error(exc: BaseException) -> ProgramError:
     name = shim.unimplemented_name(exc)
     if name is not None:
-        frames = [fs for fs in traceback.extract_tb(exc.__traceback__) if _outside_softgl(fs)]
-        context = []
-        if frames:
-            context = [ln.rstrip("\n") for ln in traceback.format_list(frames[-1:])[0].splitlines()]
-        return UnimplementedCall(name, context)
+        return UnimplementedCall(name, _program_line(exc))
+    if isinstance(exc, UnimplementedModule):
+        return ProgramError(str(exc), _program_line(exc))
     from softgl.glut.state import GLUTError
 
     if isinstance(exc, GLUTError):  # freeglut's fgError: its message, then exit(1)

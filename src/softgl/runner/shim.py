@@ -5,9 +5,10 @@
 ``softgl.ERROR_CHECKING``), ``OpenGL.GL``, ``OpenGL.GLU``, ``OpenGL.GLUT``,
 ``OpenGL.error``, ``OpenGL.constants``, ``OpenGL.arrays``, ``OpenGL._bytes``,
 ``OpenGL.version`` -- and :func:`installed` puts them in ``sys.modules`` behind a
-meta-path finder that answers any other ``OpenGL.*`` import with
-ModuleNotFoundError (so ``from OpenGL.arrays import vbo`` fails as it does on a
-PyOpenGL without VBO support, and the real PyOpenGL is never half-imported).
+meta-path finder that answers the other ``OpenGL.*`` imports through
+:mod:`softgl.runner.submodules` (a view of a stand-in where softgl has the names, an
+ImportError of one line naming the module otherwise; the real PyOpenGL is never
+half-imported).
 Whatever ``OpenGL*`` modules were loaded before are put back afterwards.
 
 The GL/GLUT stand-ins are copies of softgl.GL / softgl.GLUT's namespaces with a
@@ -385,13 +386,19 @@ def build_modules(hooks: Hooks) -> dict[str, types.ModuleType]:
 
 
 class _Finder(importlib.abc.MetaPathFinder):
-    """Answers every ``OpenGL.*`` import softgl does not provide with ModuleNotFoundError."""
+    """Answers the ``OpenGL.*`` imports the stand-ins are not (:func:`softgl.runner.submodules.resolve`):
+    a module where softgl has the names, :class:`~softgl.runner.submodules.UnimplementedModule` otherwise."""
 
-    def find_spec(self, fullname: str, path: Any, target: Any = None) -> None:
-        if fullname == "OpenGL" or fullname.startswith("OpenGL."):
-            raise ModuleNotFoundError(
-                f"No module named {fullname!r} (softgl run provides {', '.join(PROVIDED)})", name=fullname)
-        return None
+    def __init__(self, modules: dict[str, types.ModuleType]) -> None:
+        self.modules = modules
+
+    def find_spec(self, fullname: str, path: Any, target: Any = None) -> Optional[importlib.machinery.ModuleSpec]:
+        if not _is_opengl(fullname):
+            return None
+        from .submodules import Loader, resolve
+
+        module = resolve(fullname, self.modules)
+        return importlib.machinery.ModuleSpec(fullname, Loader(lambda: module), is_package=hasattr(module, "__path__"))
 
 
 def _is_opengl(name: str) -> bool:
@@ -404,7 +411,7 @@ def installed(modules: dict[str, types.ModuleType]) -> Iterator[dict[str, types.
     inside the block; sys.modules, sys.meta_path and softgl.ERROR_CHECKING are restored after."""
     saved = {k: v for k, v in sys.modules.items() if _is_opengl(k)}
     saved_checking = softgl.ERROR_CHECKING
-    finder = _Finder()
+    finder = _Finder(modules)
     for k in saved:
         del sys.modules[k]
     sys.modules.update(modules)
