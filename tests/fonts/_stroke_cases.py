@@ -15,6 +15,11 @@ from __future__ import annotations
 
 import numpy as np
 
+try:                                  # in the test package, or run from tests/fonts by the helper
+    from ._text_cases import _red
+except ImportError:
+    from _text_cases import _red
+
 FONTS = ("ROMAN", "MONO_ROMAN")
 CODES = range(-1, 257)          # every unsigned char, and just outside
 JOIN_DOTS_OPTION = 0x0206       # freeglut_ext.h's GLUT_STROKE_FONT_DRAW_JOIN_DOTS
@@ -97,10 +102,20 @@ def join_dots(GL, glut, font) -> dict[str, np.ndarray]:
 
 
 def text(GL, glut, font) -> dict[str, np.ndarray]:
-    """TEXT with glutStrokeString, scaled to fit: its records and the modelview afterwards."""
-    _setup(GL)
-    GL.glTranslatef(-120.0, 80.0, 0.0)
-    GL.glScalef(0.0625, 0.25, 1.0)
+    """TEXT with glutStrokeString, scaled to fit: its records and the modelview afterwards, and
+    the pixels it draws (1-pixel lines) in a 256 x 256 window."""
+    def place():
+        _setup(GL)
+        GL.glTranslatef(-120.0, 80.0, 0.0)
+        GL.glScalef(0.0625, 0.25, 1.0)
+
+    place()
     tokens, verts = _capture(GL, lambda: glut.string(font, TEXT))
     matrix = np.asarray(GL.glGetFloatv(GL.GL_MODELVIEW_MATRIX), np.float32).reshape(4, 4)
-    return {"tokens": tokens, "verts": verts, "matrix": matrix}
+    place()
+    GL.glViewport(0, 0, 256, 256)
+    GL.glClearColor(0, 0, 0, 1)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glColor3f(1, 1, 1)
+    glut.string(font, TEXT)
+    return {"tokens": tokens, "verts": verts, "matrix": matrix, "pixels": _red(GL, 256, 256)}
