@@ -1129,6 +1129,88 @@ def points_grid(GL, GLU):
 
 
 @scene(128, 96)
+def wide_lines(GL, GLU):
+    """glLineWidth 2, 3, 5 and 7.5: fans of GL_LINES at every slope with smooth colours, a wide
+    GL_LINE_STRIP and GL_LINE_LOOP in perspective crossing each other with the depth test on,
+    one segment crossing the near plane and one the side of the view volume."""
+    camera(GL, GLU, 128, 96)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glShadeModel(GL.GL_SMOOTH)
+    for k, (width, cx, cy) in enumerate(((2.0, -1.6, 0.75), (3.0, 0.0, 0.8), (5.0, 1.65, 0.7),
+                                         (7.5, -1.45, -0.9))):
+        GL.glLineWidth(width)
+        GL.glBegin(GL.GL_LINES)
+        for i in range(7):
+            a = 2 * np.pi * i / 7 + 0.15 * k + 0.05
+            GL.glColor3f(1.0, 0.2 + 0.1 * i, 0.1)
+            GL.glVertex3f(cx + 0.12 * np.cos(a), cy + 0.12 * np.sin(a), 0.1 * k)
+            GL.glColor3f(0.1, 0.4, 1.0 - 0.1 * i)
+            GL.glVertex3f(cx + 0.62 * np.cos(a), cy + 0.55 * np.sin(a), 0.1 * k - 0.3)
+        GL.glEnd()
+    GL.glLineWidth(5.0)
+    GL.glBegin(GL.GL_LINE_STRIP)
+    for i in range(6):
+        GL.glColor3f(0.2 + 0.15 * i, 1.0, 0.3)
+        GL.glVertex3f(-0.2 + 0.5 * i, -1.3 + 0.37 * ((-1) ** i), 0.4 - 0.5 * i)
+    GL.glVertex3f(2.5, -0.2, 4.6)                           # through the near plane
+    GL.glEnd()
+    GL.glLineWidth(3.0)
+    GL.glBegin(GL.GL_LINE_LOOP)
+    for i in range(5):
+        a = 2 * np.pi * i / 5 + 0.3
+        GL.glColor3f(0.9, 0.5 + 0.1 * i, 0.9)
+        GL.glVertex3f(0.6 + 0.8 * np.cos(a), -0.75 + 0.5 * np.sin(a), 0.3 * np.sin(2 * a))
+    GL.glEnd()
+    GL.glLineWidth(7.5)
+    GL.glBegin(GL.GL_LINES)
+    GL.glColor3f(1.0, 1.0, 0.2)
+    GL.glVertex3f(-3.4, 0.05, 0.0)                          # off the left side
+    GL.glColor3f(0.2, 1.0, 1.0)
+    GL.glVertex3f(-1.0, -0.35, -0.5)
+    GL.glEnd()
+    GL.glLineWidth(3.0)                                      # glPolygonMode edges are wide too
+    GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE)
+    GL.glColor3f(1.0, 0.45, 0.0)
+    GL.glRectf(1.2, -1.55, 2.3, -0.95)
+    GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
+
+
+@scene(128, 96)
+def wide_points(GL, GLU):
+    """glPointSize 2, 4 and 5.5: rows of smooth-coloured points in perspective at depths that
+    interleave with a quad behind them, some outside the view volume, lit points."""
+    camera(GL, GLU, 128, 96)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glColor3f(0.25, 0.25, 0.3)
+    GL.glBegin(GL.GL_QUADS)
+    for x, y, z in ((-2.0, -1.2, 0.2), (2.0, -1.2, -0.2), (2.0, 1.2, -0.2), (-2.0, 1.2, 0.2)):
+        GL.glVertex3f(x, y, z)
+    GL.glEnd()
+    for k, size in enumerate((2.0, 4.0, 5.5)):
+        GL.glPointSize(size)
+        GL.glBegin(GL.GL_POINTS)
+        for i in range(16):
+            GL.glColor3f(i / 15.0, 0.3 + 0.3 * k, 1.0 - i / 15.0)
+            GL.glVertex3f(-2.7 + 0.36 * i + 0.013 * k, 1.0 - 0.75 * k + 0.021 * i, 0.25 * np.sin(i))
+        GL.glEnd()
+    lit(GL, (0.2, 0.2, 0.2, 1))
+    light(GL, 0, (0.0, 0.0, 1.0, 0.0))
+    material(GL, diffuse=(0.9, 0.6, 0.1, 1))
+    GL.glNormal3f(0.0, 0.0, 1.0)
+    GL.glPointSize(4.0)
+    GL.glBegin(GL.GL_POINTS)
+    for i in range(8):
+        GL.glVertex3f(-1.4 + 0.4 * i, -1.45, 0.3)
+    GL.glEnd()
+    GL.glDisable(GL.GL_LIGHTING)
+    GL.glPointSize(5.5)                                      # glPolygonMode vertices too
+    GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_POINT)
+    GL.glColor3f(0.2, 1.0, 0.5)
+    GL.glRectf(1.6, -1.55, 2.4, -0.9)
+    GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
+
+
+@scene(128, 96)
 def polygon_mode_lines_points(GL, GLU):
     """glPolygonMode: a lit sphere as GL_LINE front / GL_POINT back through its open top, a
     quad with one edge flag cleared, a filled polygon beside outlined ones."""

@@ -53,7 +53,7 @@ def mesa_draw(w: int, h: int, mode: int, clip: np.ndarray, rgba: np.ndarray, *,
               depth_func: int = R.DEPTH_LESS, depth_mask: bool = True,
               color_mask=(True, True, True, True), clear_depth: float = 1.0,
               flat: bool = False, viewport=None, polygon_mode=None,
-              edge_flags: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+              edge_flags: np.ndarray | None = None, width: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
     """Draw vertices (N, 4) clip coordinates with colours (N, 4) as `mode` with llvmpipe.
 
     polygon_mode: (front, back) GL enums; edge_flags (N,) bool (then immediate mode is used:
@@ -70,6 +70,8 @@ def mesa_draw(w: int, h: int, mode: int, clip: np.ndarray, rgba: np.ndarray, *,
         GL.glDisable(GL.GL_LIGHTING)
         GL.glDisable(GL.GL_DITHER)
         GL.glShadeModel(GL.GL_FLAT if flat else GL.GL_SMOOTH)
+        GL.glLineWidth(width)
+        GL.glPointSize(width)
         GL.glClearColor(0.0, 0.0, 0.0, 0.0)
         GL.glClearDepth(clear_depth)
         GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
@@ -132,7 +134,7 @@ def buffers(w: int, h: int, depth: int = FAR):
 def softgl_lines(w: int, h: int, mode: str, clip: np.ndarray, rgba: np.ndarray, *,
                  secondary=None, depth_test=False, depth_func=R.DEPTH_LESS, depth_mask=True,
                  color_mask=ALL, clear_depth: int = FAR, flat=False, viewport=None,
-                 kernel=raster_lines):
+                 kernel=raster_lines, width: float = 1.0):
     """Our pipeline for a line primitive: assemble, clip, viewport (float32), rasterise."""
     clip32 = np.asarray(clip, dtype=np.float32).astype(np.float64).reshape(-1, 4)
     var = varyings_of(np.asarray(rgba).reshape(-1, 4),
@@ -149,13 +151,13 @@ def softgl_lines(w: int, h: int, mode: str, clip: np.ndarray, rgba: np.ndarray, 
                         h, from_clipper=new_ends)
     c, d = buffers(w, h, clear_depth)
     kernel(np.ascontiguousarray(win), np.ascontiguousarray(sv), c, d, depth_test, depth_func,
-           depth_mask, np.asarray(color_mask, dtype=bool))
+           depth_mask, np.asarray(color_mask, dtype=bool), width)
     return c, d
 
 
 def softgl_points(w: int, h: int, clip: np.ndarray, rgba: np.ndarray, *, depth_test=False,
                   depth_func=R.DEPTH_LESS, depth_mask=True, color_mask=ALL,
-                  clear_depth: int = FAR, viewport=None, kernel=raster_points):
+                  clear_depth: int = FAR, viewport=None, kernel=raster_points, width: float = 1.0):
     """Our pipeline for GL_POINTS: clip (keep mask), viewport (float32), rasterise."""
     clip32 = np.asarray(clip, dtype=np.float32).astype(np.float64).reshape(-1, 4)
     var = varyings_of(np.asarray(rgba).reshape(-1, 4))
@@ -164,7 +166,7 @@ def softgl_points(w: int, h: int, clip: np.ndarray, rgba: np.ndarray, *, depth_t
                         (0.0, 1.0), h)
     c, d = buffers(w, h, clear_depth)
     kernel(np.ascontiguousarray(win), np.ascontiguousarray(var[keep]), c, d, depth_test,
-           depth_func, depth_mask, np.asarray(color_mask, dtype=bool))
+           depth_func, depth_mask, np.asarray(color_mask, dtype=bool), width)
     return c, d
 
 
@@ -549,7 +551,7 @@ def test_lines_kernel_matches_reference(seed):
     for depth_test in (False, True):
         oc, od = buffers(w, h, FAR // 2)
         rc, rd = buffers(w, h, FAR // 2)
-        raster_lines(win, var, oc, od, depth_test, func, True, mask)
+        raster_lines(win, var, oc, od, depth_test, func, True, mask, 1.0)
         raster_lines_reference(win, var, rc, rd, depth_test, func, True, mask)
         np.testing.assert_array_equal(oc, rc)
         np.testing.assert_array_equal(od, rd)
@@ -570,7 +572,7 @@ def test_points_kernel_matches_reference():
     for func in range(8):
         oc, od = buffers(w, h, FAR // 2)
         rc, rd = buffers(w, h, FAR // 2)
-        raster_points(win, var, oc, od, True, func, func % 2 == 0, ALL)
+        raster_points(win, var, oc, od, True, func, func % 2 == 0, ALL, 1.0)
         raster_points_reference(win, var, rc, rd, True, func, func % 2 == 0, ALL)
         np.testing.assert_array_equal(oc, rc)
         np.testing.assert_array_equal(od, rd)
@@ -583,8 +585,136 @@ def test_kernels_skip_bad_input():
                     [[1.5, 1.5, 0.5, -1.0], [6.5, 5.5, 0.5, 1.0]],
                     [[1.5, 1.5, 0.5, 1.0], [1e30, 5.5, 0.5, 1.0]]])
     c, d = buffers(w, h)
-    raster_lines(win, np.ones((3, 2, 8)), c, d, True, R.DEPTH_LESS, True, ALL)
+    raster_lines(win, np.ones((3, 2, 8)), c, d, True, R.DEPTH_LESS, True, ALL, 1.0)
     assert not c.any()
     pts = np.array([[np.inf, 1.0, 0.5, 1.0], [1e30, 1.0, 0.5, 1.0]])
-    raster_points(pts, np.ones((2, 8)), c, d, True, R.DEPTH_LESS, True, ALL)
+    raster_points(pts, np.ones((2, 8)), c, d, True, R.DEPTH_LESS, True, ALL, 1.0)
     assert not c.any()
+
+
+# --------------------------------------------------------------------------- wide lines, points
+
+WIDTHS = [1.5, 2.0, 2.5, 3.0, 5.0, 7.5]
+SIZES = [2.0, 2.5, 4.0, 5.0, 5.5]
+
+
+def test_integer_width_by_hand():
+    """GL 2.1 sections 3.3.1 / 3.4.2: aliased sizes round to the nearest integer, at least 1;
+    llvmpipe (measured in test_wide_*_vs_mesa) rounds a line width's halves up, a point
+    size's down, and clamps both to its range [1, 255]."""
+    from softgl.kernels.lines import integer_width
+    from softgl.kernels.lines_reference import width_reference
+    for width, line, point in [(0.1, 1, 1), (1.0, 1, 1), (1.49, 1, 1), (1.5, 2, 1), (1.51, 2, 2),
+                               (2.0, 2, 2), (2.5, 3, 2), (2.6, 3, 3), (7.5, 8, 7), (300.0, 255, 255)]:
+        assert integer_width(width, False) == line == width_reference(width, False), width
+        assert integer_width(width, True) == point == width_reference(width, True), width
+
+
+def test_wide_point_squares_by_hand():
+    """Size 3 at (10.3, 5.7): the 3 x 3 square around pixel (10, 5); size 2 at (10.3, 5.7):
+    centred on the nearest pixel corner (10, 6), i.e. columns 9-10, rows 5-6; size 4 on a
+    centre (10.5, 5.5): the corner rounds up, columns 9-12, rows 4-7 (y-down bias)."""
+    w, h = 20, 12
+    for size, xy, cols, rows in [(3.0, (10.3, 5.7), (9, 11), (4, 6)),
+                                 (2.0, (10.3, 5.7), (9, 10), (5, 6)),
+                                 (4.0, (10.5, 5.5), (9, 12), (4, 7))]:
+        c, d = buffers(w, h)
+        raster_points(np.array([[xy[0], xy[1], 0.5, 1.0]]), np.ones((1, 8)), c, d, False, 0,
+                      True, ALL, size)
+        rr, cc = np.nonzero(c[..., 0])
+        assert (cc.min(), cc.max(), rr.min(), rr.max(), len(rr)) == (*cols, *rows, int(size) ** 2)
+
+
+def test_wide_horizontal_line_by_hand():
+    """Width 3 from pixel centre (2.5, 4.5) to (13.5, 4.5): columns 2..12 (the last pixel not
+    drawn, as at width 1) of rows 3..5."""
+    c, d = buffers(16, 10)
+    raster_lines(np.array([[[2.5, 4.5, 0.5, 1.0], [13.5, 4.5, 0.5, 1.0]]]), np.ones((1, 2, 8)), c, d,
+                 False, 0, True, ALL, 3.0)
+    rr, cc = np.nonzero(c[..., 0])
+    assert (cc.min(), cc.max(), rr.min(), rr.max(), len(rr)) == (2, 12, 3, 5, 33)
+
+
+@pytest.mark.parametrize("width", WIDTHS)
+@pytest.mark.parametrize("grid", [0.5, 1 / 64])
+def test_wide_lines_vs_mesa(mesa, width, grid):
+    """Wide lines at every slope (sub-pixel endpoints, overlapping, smooth colours, depth)
+    pixel for pixel against llvmpipe, strips too."""
+    rng = np.random.default_rng(int(width * 10) + int(1 / grid))
+    w, h = 64, 48
+    win = _random_lines(rng, 24, w, h, grid, margin=3.0)
+    clip = win_clip(win.reshape(-1, 3), w, h)
+    rgba = rng.random((48, 4))
+    for mode, name in ((GL_LINES, "lines"), (GL_LINE_STRIP, "line_strip")):
+        mc, md = mesa_draw(w, h, mode, clip, rgba, depth_test=True, width=width)
+        oc, od = softgl_lines(w, h, name, clip, rgba, depth_test=True, width=width)
+        assert (md < FAR).sum() > 500
+        np.testing.assert_array_equal(oc, mc)
+        np.testing.assert_array_equal(od, md)
+
+
+@pytest.mark.parametrize("width", [3.0, 7.5])
+def test_wide_lines_clipped_vs_mesa(mesa, width):
+    """Wide lines crossing the edges of a smaller viewport and the near / far planes: the
+    segment is clipped first, its width then reaches outside the viewport (no scissor)."""
+    rng = np.random.default_rng(int(width))
+    w, h = 64, 48
+    clip = rng.uniform(-1.6, 1.6, size=(60, 4))
+    clip[:, 3] = rng.uniform(0.6, 1.8, size=60)
+    clip[:, :3] *= clip[:, 3:]
+    rgba = rng.random((60, 4))
+    for viewport in (None, (8, 8, 32, 32)):
+        mc, md = mesa_draw(w, h, GL_LINES, clip, rgba, viewport=viewport, width=width)
+        oc, od = softgl_lines(w, h, "lines", clip, rgba, viewport=viewport, width=width)
+        np.testing.assert_array_equal(oc, mc)
+
+
+@pytest.mark.parametrize("size", SIZES)
+@pytest.mark.parametrize("grid", [0.5, 1 / 256])
+def test_wide_points_vs_mesa(mesa, size, grid):
+    """Points of every size on pixel centres, edges and anywhere, overlapping, with depth;
+    some outside a smaller viewport (dropped with their centre), some inside it near its
+    edge (drawn across it)."""
+    rng = np.random.default_rng(int(size * 10) + int(1 / grid))
+    w, h = 48, 32
+    p = rng.integers(0, int(w / grid), size=(60, 2)) * grid
+    p[:, 1] %= h
+    win = np.concatenate([p, rng.random((60, 1))], axis=1)
+    rgba = rng.random((60, 4))
+    for viewport in (None, (6, 4, 32, 16)):
+        clip = window_to_clip(win, w, h, viewport)
+        mc, md = mesa_draw(w, h, GL_POINTS, clip, rgba, depth_test=True, viewport=viewport, width=size)
+        oc, od = softgl_points(w, h, clip, rgba, depth_test=True, viewport=viewport, width=size)
+        assert (md < FAR).sum() > 50
+        np.testing.assert_array_equal(oc, mc)
+        np.testing.assert_array_equal(od, md)
+
+
+@pytest.mark.parametrize("width", WIDTHS)
+def test_wide_kernels_match_reference(width):
+    """The numba kernels and their numpy twins agree bit for bit at every width / size."""
+    rng = np.random.default_rng(int(width * 4))
+    w, h = 40, 24
+    win = np.empty((30, 2, 4))
+    win[..., 0] = rng.uniform(-5, w + 5, size=(30, 2))
+    win[..., 1] = rng.uniform(-5, h + 5, size=(30, 2))
+    win[:10, :, :2] = np.round(win[:10, :, :2] * 2) / 2
+    win[..., 2] = rng.random((30, 2))
+    win[..., 3] = rng.uniform(0.5, 3.0, size=(30, 2))
+    var = rng.random((30, 2, 8))
+    for func in (R.DEPTH_LESS, R.DEPTH_GEQUAL):
+        oc, od = buffers(w, h, FAR // 2)
+        rc, rd = buffers(w, h, FAR // 2)
+        raster_lines(win, var, oc, od, True, func, True, ALL, width)
+        raster_lines_reference(win, var, rc, rd, True, func, True, ALL, width)
+        np.testing.assert_array_equal(oc, rc)
+        np.testing.assert_array_equal(od, rd)
+        pts = np.ascontiguousarray(win[:, 0])
+        pv = np.ascontiguousarray(var[:, 0])
+        oc, od = buffers(w, h, FAR // 2)
+        rc, rd = buffers(w, h, FAR // 2)
+        raster_points(pts, pv, oc, od, True, func, True, ALL, width)
+        raster_points_reference(pts, pv, rc, rd, True, func, True, ALL, width)
+        np.testing.assert_array_equal(oc, rc)
+        np.testing.assert_array_equal(od, rd)
+        assert oc.any()

@@ -103,10 +103,10 @@ def softgl_polygons(w: int, h: int, clip: np.ndarray, rgba: np.ndarray, flags: n
         args = (c, d, True, depth_func, True, ALL)
         if mode == LINE:
             raster_lines(np.ascontiguousarray(prims.lines_window[sl]),
-                         np.ascontiguousarray(prims.lines_varyings[sl]), *args)
+                         np.ascontiguousarray(prims.lines_varyings[sl]), *args, 1.0)
         elif mode == POINT:
             raster_points(np.ascontiguousarray(prims.points_window[sl]),
-                          np.ascontiguousarray(prims.points_varyings[sl]), *args)
+                          np.ascontiguousarray(prims.points_varyings[sl]), *args, 1.0)
         else:
             R.raster_triangles(np.ascontiguousarray(win[tris]), np.ascontiguousarray(v[tris]),
                                *args)

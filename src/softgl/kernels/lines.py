@@ -1,4 +1,4 @@
-"""Line and point rasteriser kernels (numba): 1-pixel aliased lines, size-1 points.
+"""Line and point rasteriser kernels (numba): aliased lines and points of any width / size.
 
 Frame of the inputs: *window coordinates* as in :mod:`softgl.kernels.raster` (x_w, y_w in
 pixels, origin bottom-left, pixel (i, j) covering [i, i+1) x [j, j+1); z_w in [0, 1]; w_c
@@ -23,6 +23,9 @@ verified pixel for pixel against OSMesa in ``tests/kernels/test_lines.py``:
   endpoint's offset from the pixel centre).  Corners are snapped to 8 sub-pixel bits and the
   quad is scan-converted with four exact integer edge functions (left and y-down-bottom
   edges inclusive), so the shared endpoint of two segments of a strip is drawn once.
+* A wide line (GL 2.1 section 3.4.2) is the same quad, its minor-axis extent the integer
+  width instead of 1: llvmpipe rounds the width to the nearest integer, halves up (2.5 -> 3),
+  at least 1, and keeps the endpoint shifts of the 1-pixel line.
 * Attributes (and depth) are interpolated along the major axis only (llvmpipe's "preferred
   wide-lines formula": da/dx = (a1 - a2) / (x1 - x2), da/dy = 0 for x-major lines), from
   planes anchored at the first vertex and evaluated at pixel centres; colours
@@ -31,9 +34,11 @@ verified pixel for pixel against OSMesa in ``tests/kernels/test_lines.py``:
   llvmpipe's C setup does.  Colours match OSMesa exactly in every tested scene; depth is
   exact for endpoints on a 1/256 grid and within 2 units of 2^-24 otherwise (llvmpipe's
   JIT evaluation order of the depth plane is not reproduced bit for bit).
-* Points of size 1 use llvmpipe's legacy GL point rule: the pixel containing the point,
-  where a point on a pixel boundary goes to the pixel to its right and (in GL's y-up frame)
-  above.  Colour and depth are the vertex's.
+* Points use llvmpipe's legacy GL point rule (GL 2.1 section 3.3.1): the size rounded to the
+  nearest integer (halves down: 5.5 -> 5), then an odd-sized point is the square of that many pixels centred on the pixel
+  containing the point (a point on a pixel boundary goes to the pixel to its right and, in
+  GL's y-up frame, above), an even-sized one the square whose corner nearest the point's
+  position rounded to the pixel grid is its centre.  Colour and depth are the vertex's.
 * Colour to UNORM8 and depth to UNORM24 as in :mod:`softgl.kernels.raster`.
 
 Public entry points: :func:`raster_lines`, :func:`raster_points` (sequential, primitives in
@@ -53,6 +58,7 @@ from softgl.kernels.raster import (
     float_to_unorm8,
     float_to_unorm24,
 )
+from softgl.state.defaults import ALIASED_WIDTH_RANGE
 
 HALF_WIDTH = FIXED_ONE // 2
 """Half of the 1-pixel line width in fixed point (``fixed_width / 2``)."""
@@ -77,14 +83,34 @@ def _centre_offset(c: float) -> float:
     return _f32(_f32(c - np.floor(c)) - 0.5)
 
 
+MAX_WIDTH = ALIASED_WIDTH_RANGE[1]
+"""The largest aliased line width and point size (GL_ALIASED_LINE_WIDTH_RANGE and
+GL_ALIASED_POINT_SIZE_RANGE are llvmpipe's [1, 255]); wider ones are clamped (GL 2.1 sections
+3.3, 3.4.2)."""
+
+
+@numba.njit("int64(float64, boolean)", cache=True)
+def integer_width(width: float, point: bool) -> int:
+    """The whole number of pixels an aliased line width or point size rasterises as (GL 2.1
+    sections 3.3.1, 3.4.2: clamped to [1, MAX_WIDTH], rounded to the nearest integer), with
+    llvmpipe's roundings (measured): a line width's halves round up (2.5 -> 3), a point
+    size's, on the 8-bit sub-pixel grid, down (2.5 -> 2)."""
+    if not width <= MAX_WIDTH:  # NaN too
+        width = MAX_WIDTH
+    if point:
+        return max(np.int64(1), (_snap(width) + FIXED_ONE // 2 - 1) >> FIXED_ORDER)
+    return max(np.int64(1), np.int64(np.floor(_f32(_f32(width) + 0.5))))
+
+
 @numba.njit(
-    "boolean(float64, float64, float64, float64, int64[::1], int64[::1])", cache=True
+    "boolean(float64, float64, float64, float64, int64[::1], int64[::1], int64)", cache=True
 )
 def setup_line(x1: float, y1: float, x2: float, y2: float, xq: np.ndarray,
-               yq: np.ndarray) -> bool:
+               yq: np.ndarray, half_width: int) -> bool:
     """llvmpipe line setup: fixed-point quad corners xq, yq (4,) of line (x1,y1)->(x2,y2).
 
-    Coordinates are float32 values in the y-down frame.  Returns False (nothing drawn) for a
+    Coordinates are float32 values in the y-down frame; half_width is half the integer line
+    width in fixed point (HALF_WIDTH for 1 pixel).  Returns False (nothing drawn) for a
     zero-length line; otherwise True with the corners of the quad in llvmpipe's order
     (counter-clockwise on screen), whose covered samples are the line's fragments.
     """
@@ -147,10 +173,10 @@ def setup_line(x1: float, y1: float, x2: float, y2: float, xq: np.ndarray,
         xq[1] = b
         xq[2] = b
         xq[3] = a
-        yq[0] = ya - HALF_WIDTH
-        yq[1] = yb - HALF_WIDTH
-        yq[2] = yb + HALF_WIDTH
-        yq[3] = ya + HALF_WIDTH
+        yq[0] = ya - half_width
+        yq[1] = yb - half_width
+        yq[2] = yb + half_width
+        yq[3] = ya + half_width
         return True
     slope = _f32(dx / dy)
     if x2d == -0.5 and dx < 0.0:
@@ -192,10 +218,10 @@ def setup_line(x1: float, y1: float, x2: float, y2: float, xq: np.ndarray,
     b = _snap(_f32(_f32(x2 + xoe) - 0.5))
     ya = _snap(_f32(_f32(y1 + yo) - 0.5))
     yb = _snap(_f32(_f32(y2 + yoe) - 0.5))
-    xq[0] = a - HALF_WIDTH
-    xq[1] = b - HALF_WIDTH
-    xq[2] = b + HALF_WIDTH
-    xq[3] = a + HALF_WIDTH
+    xq[0] = a - half_width
+    xq[1] = b - half_width
+    xq[2] = b + half_width
+    xq[3] = a + half_width
     yq[0] = ya
     yq[1] = yb
     yq[2] = yb
@@ -218,7 +244,7 @@ def _plane_a0(a1: float, gx: float, gy: float, x1: float, y1: float) -> float:
 
 @numba.njit(
     "void(float64[:,:,::1], float64[:,:,::1], uint8[:,:,::1], uint32[:,::1], boolean, int64,"
-    " boolean, boolean[::1])",
+    " boolean, boolean[::1], float64)",
     cache=True,
     error_model="numpy",
 )
@@ -231,8 +257,9 @@ def raster_lines(
     depth_func: int,
     depth_mask: bool,
     color_mask: np.ndarray,
+    width: float,
 ) -> None:
-    """Rasterise 1-pixel-wide aliased lines in submission order (GL 2.1 section 3.4).
+    """Rasterise aliased lines of glLineWidth `width` in submission order (GL 2.1 section 3.4).
 
     window (L, 2, 4) float64 [x_w, y_w, z_w, w_c] per endpoint; varyings (L, 2, 8) float64
     [primary RGBA, secondary RGB, unused]; color_buffer (H, W, 4) uint8 and depth_buffer
@@ -247,6 +274,7 @@ def raster_lines(
     write_depth = depth_test and depth_mask
     xq = np.zeros(4, np.int64)
     yq = np.zeros(4, np.int64)
+    half_width = integer_width(width, False) * FIXED_ONE // 2
     hf = np.float64(h)
     for li in range(window.shape[0]):
         ok = True
@@ -262,7 +290,7 @@ def raster_lines(
         # y-down frame; the subtraction is exact for y_w from to_window_f32 (H - y_d).
         y1 = _f32(hf - window[li, 0, 1])
         y2 = _f32(hf - window[li, 1, 1])
-        if not setup_line(x1, y1, x2, y2, xq, yq):
+        if not setup_line(x1, y1, x2, y2, xq, yq, half_width):
             continue
         # Bounding box (llvmpipe rounding for the bottom-edge convention), clipped to the buffer.
         px0 = max((min(min(xq[0], xq[1]), min(xq[2], xq[3])) + FIXED_ONE - 1) >> FIXED_ORDER, 0)
@@ -358,7 +386,7 @@ def raster_lines(
 
 @numba.njit(
     "void(float64[:,::1], float64[:,::1], uint8[:,:,::1], uint32[:,::1], boolean, int64,"
-    " boolean, boolean[::1])",
+    " boolean, boolean[::1], float64)",
     cache=True,
     error_model="numpy",
 )
@@ -371,38 +399,54 @@ def raster_points(
     depth_func: int,
     depth_mask: bool,
     color_mask: np.ndarray,
+    size: float,
 ) -> None:
-    """Rasterise size-1 points in submission order (GL 2.1 section 3.3.1).
+    """Rasterise aliased points of glPointSize `size` in submission order (GL 2.1 section
+    3.3.1).
 
     window (P, 4) float64 [x_w, y_w, z_w, w_c]; varyings (P, 8) float64; buffers, depth and
-    mask arguments as :func:`raster_lines`.  Each point lights at most one pixel, llvmpipe's
-    legacy rule: column floor(x) and, in its y-down frame, row floor(y_d - 1/256) (both on
-    the 8-bit sub-pixel grid), i.e. boundary points go right and up in GL terms.  Clip points
-    first (:func:`softgl.pipeline.clip_lines.clip_points`).
+    mask arguments as :func:`raster_lines`.  llvmpipe's legacy rule, in its y-down frame on
+    the 8-bit sub-pixel grid with a = snap(x), b = snap(y_d) - 1: a point of integer size n
+    covers columns from floor(a) - (n - 1) / 2 (odd n) or floor(a + 1/2) - n / 2 (even n), n
+    of them, and the rows from b likewise; size 1 is column floor(x), row floor(y_d - 1/256),
+    i.e. boundary points go right and up in GL terms.  Clip points first
+    (:func:`softgl.pipeline.clip_lines.clip_points`: a point is dropped with its centre).
     """
     h = depth_buffer.shape[0]
     w = depth_buffer.shape[1]
     if depth_test and depth_func == DEPTH_NEVER:
         return
+    n = integer_width(size, True)
     hf = np.float64(h)
     for pi in range(window.shape[0]):
         x = window[pi, 0]
         y = window[pi, 1]
         if not (abs(x) <= MAX_COORD and abs(y) <= MAX_COORD and abs(window[pi, 2]) < np.inf):
             continue
-        col = _snap(x) >> FIXED_ORDER
-        row = h - 1 - ((_snap(_f32(hf - y)) - 1) >> FIXED_ORDER)
-        if col < 0 or col >= w or row < 0 or row >= h:
-            continue
+        a = _snap(x)
+        b = _snap(_f32(hf - y)) - 1
+        if n & 1:
+            col0 = (a >> FIXED_ORDER) - (n - 1) // 2
+            row0 = (b >> FIXED_ORDER) - (n - 1) // 2
+        else:
+            col0 = ((a + FIXED_ONE // 2) >> FIXED_ORDER) - n // 2
+            row0 = ((b + FIXED_ONE // 2) >> FIXED_ORDER) - n // 2
         zi = float_to_unorm24(_f32(window[pi, 2]))
-        if depth_test:
-            if not depth_passes(depth_func, zi, depth_buffer[row, col]):
-                continue
-            if depth_mask:
-                depth_buffer[row, col] = zi
+        rgba = np.empty(4, np.uint8)
         for ch in range(4):
-            if color_mask[ch]:
-                val = varyings[pi, ch]
-                if ch < 3:
-                    val += varyings[pi, 4 + ch]
-                color_buffer[row, col, ch] = float_to_unorm8(val)
+            val = varyings[pi, ch]
+            if ch < 3:
+                val += varyings[pi, 4 + ch]
+            rgba[ch] = float_to_unorm8(val)
+        # rows row0 .. row0 + n - 1 of the y-down frame are buffer rows h - 1 - r
+        for r in range(max(row0, 0), min(row0 + n, h)):
+            row = h - 1 - r
+            for col in range(max(col0, 0), min(col0 + n, w)):
+                if depth_test:
+                    if not depth_passes(depth_func, zi, depth_buffer[row, col]):
+                        continue
+                    if depth_mask:
+                        depth_buffer[row, col] = zi
+                for ch in range(4):
+                    if color_mask[ch]:
+                        color_buffer[row, col, ch] = rgba[ch]

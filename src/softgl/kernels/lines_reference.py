@@ -18,9 +18,6 @@ import numpy as np
 from softgl.kernels.raster import DEPTH_NEVER, FIXED_ONE, FIXED_ORDER, MAX_COORD
 from softgl.kernels.raster_reference import _COMPARE, unorm8_reference, unorm24_reference
 
-_HALF = FIXED_ONE // 2
-
-
 def _f(x: float) -> float:
     """Round to float32 (llvmpipe's setup arithmetic), returned as a Python float."""
     return float(np.float32(x))
@@ -36,14 +33,26 @@ def _sign(x: float) -> bool:
     return x >= 0
 
 
-def line_setup_reference(x1: float, y1: float, x2: float, y2: float):
-    """llvmpipe line setup in the y-down frame (Mesa 22.3 ``lp_setup_line.c``, width 1).
+def width_reference(width: float, point: bool) -> int:
+    """The integer width of an aliased line / size of a point, clamped to [1, 255] and rounded
+    to nearest as llvmpipe does: a line width with halves up, a point size on the 8-bit
+    sub-pixel grid with halves down."""
+    w = min(max(_f(width), 1.0), 255.0)
+    if not point:
+        return int(_f(w + 0.5) // 1)
+    return max(1, int(np.ceil(_snap(w) / FIXED_ONE - 0.5)))
 
-    (x1, y1) -> (x2, y2): endpoint window coordinates with y already flipped (y_d).
+
+def line_setup_reference(x1: float, y1: float, x2: float, y2: float, width: int = 1):
+    """llvmpipe line setup in the y-down frame (Mesa 22.3 ``lp_setup_line.c``).
+
+    (x1, y1) -> (x2, y2): endpoint window coordinates with y already flipped (y_d); width
+    the integer line width (the quad's extent along the minor axis).
     Returns ``None`` for a zero-length line, else ``(X (4,), Y (4,), major)`` with X, Y the
     fixed-point corners of the quad whose covered samples are the line's fragments (after
     the diamond-exit adjustment of both ends) and major ``"x"`` or ``"y"``.
     """
+    half = width * FIXED_ONE // 2
     x1, y1, x2, y2 = _f(x1), _f(y1), _f(x2), _f(y2)
     dx = _f(x1 - x2)
     dy = _f(y1 - y2)
@@ -96,7 +105,7 @@ def line_setup_reference(x1: float, y1: float, x2: float, y2: float):
         b = _snap(_f(_f(x2 + xoe) - 0.5))
         ya = _snap(_f(_f(y1 + yo) - 0.5))
         yb = _snap(_f(_f(y2 + yoe) - 0.5))
-        return (np.array([a, b, b, a]), np.array([ya - _HALF, yb - _HALF, yb + _HALF, ya + _HALF]),
+        return (np.array([a, b, b, a]), np.array([ya - half, yb - half, yb + half, ya + half]),
                 "x")
     slope = _f(dx / dy)
     if x2d == -0.5 and dx < 0:
@@ -138,7 +147,7 @@ def line_setup_reference(x1: float, y1: float, x2: float, y2: float):
     b = _snap(_f(_f(x2 + xoe) - 0.5))
     ya = _snap(_f(_f(y1 + yo) - 0.5))
     yb = _snap(_f(_f(y2 + yoe) - 0.5))
-    return (np.array([a - _HALF, b - _HALF, b + _HALF, a + _HALF]), np.array([ya, yb, yb, ya]),
+    return (np.array([a - half, b - half, b + half, a + half]), np.array([ya, yb, yb, ya]),
             "y")
 
 
@@ -175,7 +184,7 @@ def _line_coef(a1: float, a2: float, ddx: float, ddy: float, ooa: float):
 
 
 def raster_lines_reference(window, varyings, color_buffer, depth_buffer, depth_test: bool,
-                           depth_func: int, depth_mask: bool, color_mask) -> None:
+                           depth_func: int, depth_mask: bool, color_mask, width: float = 1.0) -> None:
     """Numpy twin of :func:`softgl.kernels.lines.raster_lines` (same arguments, in place)."""
     h, w = depth_buffer.shape
     cmask = np.asarray(color_mask, dtype=bool)
@@ -188,7 +197,7 @@ def raster_lines_reference(window, varyings, color_buffer, depth_buffer, depth_t
             continue
         x1, x2 = _f(p[0, 0]), _f(p[1, 0])
         y1, y2 = _f(h - p[0, 1]), _f(h - p[1, 1])  # y-down frame
-        setup = line_setup_reference(x1, y1, x2, y2)
+        setup = line_setup_reference(x1, y1, x2, y2, width_reference(width, False))
         if setup is None:
             continue
         xq, yq, major = setup
@@ -248,8 +257,22 @@ def point_pixel_reference(x: float, y: float, height: int) -> tuple[int, int]:
     return col, height - 1 - row_d
 
 
+def point_square_reference(x: float, y: float, height: int, size: float):
+    """(columns, rows) ranges a point of `size` at window (x, y) covers, llvmpipe style: an
+    odd n x n square centred on the size-1 pixel, an even one centred on the pixel corner
+    nearest the position (in llvmpipe's y-down frame, y biased as for size 1)."""
+    n = width_reference(size, True)
+    if n % 2:
+        col, row = point_pixel_reference(x, y, height)
+        return range(col - n // 2, col + n // 2 + 1), range(row - n // 2, row + n // 2 + 1)
+    corner_x = int(np.floor(_snap(_f(x)) / FIXED_ONE + 0.5))
+    corner_yd = int(np.floor((_snap(_f(height - y)) - 1) / FIXED_ONE + 0.5))
+    rows_d = range(corner_yd - n // 2, corner_yd + n // 2)
+    return range(corner_x - n // 2, corner_x + n // 2), range(height - rows_d[-1] - 1, height - rows_d[0])
+
+
 def raster_points_reference(window, varyings, color_buffer, depth_buffer, depth_test: bool,
-                            depth_func: int, depth_mask: bool, color_mask) -> None:
+                            depth_func: int, depth_mask: bool, color_mask, size: float = 1.0) -> None:
     """Numpy twin of :func:`softgl.kernels.lines.raster_points` (same arguments, in place)."""
     h, w = depth_buffer.shape
     cmask = np.asarray(color_mask, dtype=bool)
@@ -259,18 +282,17 @@ def raster_points_reference(window, varyings, color_buffer, depth_buffer, depth_
         p = window[pi]
         if not (np.all(np.abs(p[:2]) <= MAX_COORD) and np.isfinite(p[2])):
             continue
-        col, row = point_pixel_reference(p[0], p[1], h)
-        if not (0 <= col < w and 0 <= row < h):
-            continue
+        cols, rows = point_square_reference(p[0], p[1], h, size)
         zi = unorm24_reference(np.array([_f(p[2])]))
-        if depth_test:
-            if not _COMPARE[depth_func](zi, depth_buffer[row:row + 1, col])[0]:
-                continue
-            if depth_mask:
-                depth_buffer[row, col] = zi[0]
         v = varyings[pi]
-        rgba = np.array([v[0] + v[4], v[1] + v[5], v[2] + v[6], v[3]])
-        out = unorm8_reference(rgba)
-        for ch in range(4):
-            if cmask[ch]:
-                color_buffer[row, col, ch] = out[ch]
+        out = unorm8_reference(np.array([v[0] + v[4], v[1] + v[5], v[2] + v[6], v[3]]))
+        for row in rows:
+            for col in cols:
+                if not (0 <= col < w and 0 <= row < h):
+                    continue
+                if depth_test:
+                    if not _COMPARE[depth_func](zi, depth_buffer[row:row + 1, col])[0]:
+                        continue
+                    if depth_mask:
+                        depth_buffer[row, col] = zi[0]
+                color_buffer[row, col, cmask] = out[cmask]

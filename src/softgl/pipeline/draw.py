@@ -368,9 +368,11 @@ def draw_polygon_mode(state: GLState, framebuffer: Framebuffer, batch: VertexBat
                np.array(raster.color_mask, np.bool_))
     for mode, tris, sl in mode_runs(prims):
         if mode == LINE:
-            raster_lines(np.ascontiguousarray(prims.lines_window[sl]), np.ascontiguousarray(prims.lines_varyings[sl]), *buffers)
+            raster_lines(np.ascontiguousarray(prims.lines_window[sl]), np.ascontiguousarray(prims.lines_varyings[sl]), *buffers,
+                         float(raster.line_width))
         elif mode == POINT:
-            raster_points(np.ascontiguousarray(prims.points_window[sl]), np.ascontiguousarray(prims.points_varyings[sl]), *buffers)
+            raster_points(np.ascontiguousarray(prims.points_window[sl]), np.ascontiguousarray(prims.points_varyings[sl]), *buffers,
+                          float(raster.point_size))
         else:
             rasterize(ScreenTriangles(np.ascontiguousarray(window[tris]), np.ascontiguousarray(colours[tris])),
                       framebuffer, raster)
@@ -396,14 +398,14 @@ def _draw_batch(state: GLState, framebuffer: Framebuffer, batch: VertexBatch) ->
     if batch.mode in LINE_MODES or batch.mode == "points":
         if batch.mode == "points":
             prims = screen_points(state, batch, framebuffer.height)
-            draw = raster_points
+            draw, width = raster_points, raster.point_size
         else:
             prims = screen_lines(state, batch, framebuffer.height)
-            draw = raster_lines
+            draw, width = raster_lines, raster.line_width
         if render and len(prims.window):
             draw(prims.window, prims.varyings, framebuffer.color, framebuffer.depth,
                  framebuffer.tests_depth(raster.depth_test), DEPTH_FUNCS.index(raster.depth_func),
-                 bool(raster.depth_mask), np.array(raster.color_mask, np.bool_))
+                 bool(raster.depth_mask), np.array(raster.color_mask, np.bool_), float(width))
         return [] if render else [prims]
     if render and _uses_polygon_mode(state):
         draw_polygon_mode(state, framebuffer, batch)

@@ -60,6 +60,7 @@ FRONT_FACE_CCW = True
 CULL_FACE_MODE = "back"
 DEPTH_FUNC = "less"
 DEPTH_RANGE = (0.0, 1.0)
+ALIASED_WIDTH_RANGE = (1.0, 255.0)  # aliased line widths and point sizes, as llvmpipe's
 DEPTH_CLEAR_VALUE = 1.0
 COLOR_CLEAR_VALUE = (0.0, 0.0, 0.0, 0.0)
 COLOR_WRITEMASK = (True, True, True, True)
