@@ -399,3 +399,28 @@ def test_imaging_capabilities_are_invalid_enums_as_in_mesa():
     # Section 3.6.2: the imaging subset's enums are errors where ARB_imaging is not offered.
     assert [r.error for r in ours] == [r.error for r in mesa] == [0x500] * len(_IMAGING)
     assert [r.value for r in ours] == [r.value for r in mesa] == [0] * len(_IMAGING)
+
+
+def test_attrib_stacks_between_begin_end_and_in_display_lists_match_mesa():
+    require_mesa()
+    steps = [
+        # Section 2.6.3: none of the four may run between glBegin and glEnd.
+        lambda GL: (GL.glBegin(GL.GL_TRIANGLES), GL.glPushAttrib(GL.GL_ENABLE_BIT), GL.glEnd())[-1],
+        lambda GL: (GL.glBegin(GL.GL_TRIANGLES), GL.glPushClientAttrib(GL.GL_CLIENT_ALL_ATTRIB_BITS), GL.glEnd())[-1],
+        lambda GL: [GL.glGetIntegerv(GL.GL_ATTRIB_STACK_DEPTH), GL.glGetIntegerv(GL.GL_CLIENT_ATTRIB_STACK_DEPTH)],
+        lambda GL: (GL.glPushClientAttrib(GL.GL_CLIENT_ALL_ATTRIB_BITS), GL.glBegin(GL.GL_TRIANGLES),
+                    GL.glPopClientAttrib(), GL.glEnd())[-1],
+        lambda GL: (GL.glPopClientAttrib(), GL.glGetIntegerv(GL.GL_CLIENT_ATTRIB_STACK_DEPTH))[-1],
+        # Section 5.4: glPushAttrib / glPopAttrib are compiled, the client ones execute at once.
+        lambda GL: (GL.glNewList(1, GL.GL_COMPILE), GL.glPushAttrib(GL.GL_ENABLE_BIT), GL.glEnable(GL.GL_BLEND),
+                    GL.glPopAttrib(), GL.glPushClientAttrib(GL.GL_CLIENT_PIXEL_STORE_BIT),
+                    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 2), GL.glEndList(),
+                    GL.glGetIntegerv(GL.GL_CLIENT_ATTRIB_STACK_DEPTH), GL.glGetIntegerv(GL.GL_ATTRIB_STACK_DEPTH))[-2:],
+        lambda GL: (GL.glPopClientAttrib(), GL.glGetIntegerv(GL.GL_UNPACK_ALIGNMENT))[-1],
+        lambda GL: (GL.glEnable(GL.GL_FOG), GL.glCallList(1), GL.glIsEnabled(GL.GL_BLEND), GL.glIsEnabled(GL.GL_FOG))[-2:],
+    ]
+    ours, mesa = softgl_run(steps), mesa_run(steps)
+    assert [r.error for r in ours] == [r.error for r in mesa] == [0x502, 0x502, 0, 0x502, 0, 0, 0, 0]
+    values = [np.asarray(r.value).tolist() for r in ours]
+    assert values == [np.asarray(r.value).tolist() for r in mesa]
+    assert values[2:] == [[0, 0], None, 0, [1, 0], 4, [0, 1]]

@@ -73,7 +73,7 @@ NOT_COMPILED = frozenset({
     "glGetError", "glGetString", "glGetFloatv", "glGetDoublev", "glGetIntegerv", "glGetBooleanv",
     "glGetLightfv", "glGetLightiv", "glGetMaterialfv", "glGetMaterialiv", "glVertexPointer",
     "glNormalPointer", "glColorPointer", "glTexCoordPointer", "glEnableClientState",
-    "glDisableClientState", "glPixelStorei", "glPixelStoref",
+    "glDisableClientState", "glPixelStorei", "glPixelStoref", "glPushClientAttrib", "glPopClientAttrib",
     # These read the client arrays when compiled, so they record their vertices themselves.
     "glDrawArrays", "glDrawElements", "glArrayElement",
 })

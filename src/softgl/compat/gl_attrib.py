@@ -51,12 +51,12 @@ def glPopAttrib(ctx):
     _pop(ctx, ctx.attrib_stack, "attribute")
 
 
-@command(inside_begin_end=True)
+@command
 def glPushClientAttrib(ctx, mask):
     _push(ctx, ctx.client_attrib_stack, mask, CLIENT_GROUPS, "client attribute")
 
 
-@command(inside_begin_end=True)
+@command
 def glPopClientAttrib(ctx):
     _pop(ctx, ctx.client_attrib_stack, "client attribute")
 
