@@ -29,6 +29,8 @@ import numpy as np
 
 import softgl
 
+from .lenient import Results
+
 PROVIDED = ("OpenGL", "OpenGL.GL", "OpenGL.GLU", "OpenGL.GLUT", "OpenGL.error", "OpenGL.constants",
             "OpenGL.arrays", "OpenGL._bytes", "OpenGL.version")
 """The module names a run provides."""
@@ -107,10 +109,10 @@ def _null_function(name: str) -> Callable[..., Any]:
     return command
 
 
-def _skipping(name: str, hooks: Hooks) -> Callable[..., Any]:
-    def skip(*args: Any, **kwargs: Any) -> None:
+def _skipping(name: str, hooks: Hooks, results: Results) -> Callable[..., Any]:
+    def skip(*args: Any, **kwargs: Any) -> Any:
         hooks.skipped(name)
-        return None
+        return results.value(name, args)
 
     skip.__name__ = skip.__qualname__ = name
     return skip
@@ -119,13 +121,15 @@ def _skipping(name: str, hooks: Hooks) -> Callable[..., Any]:
 class NullFunction:
     """A GL/GLU command softgl does not implement, as PyOpenGL's ``_NullFunctionPointer``:
     false in a boolean test (programs probe ``if glGenBuffers:``), and calling it raises
-    NullFunctionError naming it -- or, with --lenient, does nothing (one warning per name)."""
+    NullFunctionError naming it -- or, with --lenient, does nothing (one warning per name)
+    and returns a value of PyOpenGL's return type (:mod:`softgl.runner.lenient`)."""
 
-    def __init__(self, name: str, command: Callable[..., Any], hooks: Hooks) -> None:
+    def __init__(self, name: str, command: Callable[..., Any], hooks: Hooks, results: Results) -> None:
         self.__name__ = self.__qualname__ = name
         self.__doc__ = getattr(command, "__doc__", None)
         self._command = command
         self._hooks = hooks
+        self._results = results
 
     def __bool__(self) -> bool:
         return False
@@ -133,14 +137,14 @@ class NullFunction:
     def __call__(self, *args: Any, **kwargs: Any) -> Any:
         if self._hooks.lenient:
             self._hooks.skipped(self.__name__)
-            return None
+            return self._results.value(self.__name__, args)
         return self._command(*args, **kwargs)
 
     def __repr__(self) -> str:
         return f"<softgl NullFunction {self.__name__}>"
 
 
-def _skip_if_unimplemented(fn: Callable[..., Any], name: str, hooks: Hooks) -> Callable[..., Any]:
+def _skip_if_unimplemented(fn: Callable[..., Any], name: str, hooks: Hooks, results: Results) -> Callable[..., Any]:
     """--lenient for functions that find out at call time (GLUT shapes softgl lacks)."""
 
     def call(*args: Any, **kwargs: Any) -> Any:
@@ -150,7 +154,7 @@ def _skip_if_unimplemented(fn: Callable[..., Any], name: str, hooks: Hooks) -> C
             if unimplemented_name(exc) != name:
                 raise
             hooks.skipped(name)
-            return None
+            return results.value(name, args)
 
     call.__name__ = call.__qualname__ = name
     call.__doc__ = fn.__doc__
@@ -307,6 +311,7 @@ def build_modules(hooks: Hooks) -> dict[str, types.ModuleType]:
     from softgl.glut import shapes as glut_shapes
     from softgl.glut import stubs as glut_stubs
 
+    results = Results()  # what --lenient's skipped calls return
     gl = _namespace(GL)
     real_flush, real_finish = GL.glFlush, GL.glFinish
 
@@ -353,13 +358,13 @@ def build_modules(hooks: Hooks) -> dict[str, types.ModuleType]:
     for ns in (gl, glu):
         for name, value in list(ns.items()):
             if getattr(value, "softgl_unimplemented", False):
-                ns[name] = NullFunction(name, value, hooks)
+                ns[name] = NullFunction(name, value, hooks, results)
     if hooks.lenient:
         for name in glut_stubs._NOT_IMPLEMENTED:
-            glut[name] = _skipping(name, hooks)
+            glut[name] = _skipping(name, hooks, results)
         for name in glut_shapes.__dict__:
             if name.startswith("glut") and name in glut:
-                glut[name] = _skip_if_unimplemented(glut[name], name, hooks)
+                glut[name] = _skip_if_unimplemented(glut[name], name, hooks, results)
 
     package = _module("OpenGL", dict(FLAGS, ERROR_CHECKING=bool(softgl.ERROR_CHECKING),
                                      __version__=PYOPENGL_VERSION), "softgl standing in for PyOpenGL",
