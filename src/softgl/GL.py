@@ -45,6 +45,13 @@ globals().update({name: getattr(_names, name) for name in _names.TYPES + _names.
 globals().update({name: module for name, module in _names.MODULES.items() if name in ("ctypes", "error")})
 
 
+from .compat.signatures import present as _present  # noqa: E402
+
+for _name, _obj in list(globals().items()):
+    if _name.startswith("gl") and callable(_obj) and not isinstance(_obj, type):
+        _present(_obj)
+
+
 def _unimplemented(name: str):
     def command(*args, **kwargs):
         raise NullFunctionError(f"softgl: {name} is not implemented (softgl implements the "

@@ -83,6 +83,10 @@ def base_args(name: str, fn):
     """(arguments, argument names) of a valid call of PyOpenGL's `fn`, or (None, names)."""
     if name in MANUAL:
         args = tuple(getattr(GL, a) if isinstance(a, str) else a for a in MANUAL[name])
+        if isinstance(fn, wrapper.Wrapper):
+            return args, list(fn.pyConverterNames)
+        if getattr(fn, "argtypes", None) is not None:
+            return args, list(getattr(fn, "argNames", ()))
         return args, _signature_names(fn)
     if isinstance(fn, wrapper.Wrapper):
         op = fn.wrappedOperation

@@ -120,8 +120,8 @@ def _coordinates(name: str, args, size: int, vector_form: bool):
 def _raster_pos_command(size: int, suffix: str, vector_form: bool):
     name = f"glRasterPos{size}{suffix}{'v' if vector_form else ''}"
 
-    def raster_pos(ctx, *args):
-        values = _coordinates(name, args, size, vector_form)
+    def raster_pos(ctx, *_coordinates_and_surplus):
+        values = _coordinates(name, _coordinates_and_surplus, size, vector_form)
         obj = np.array([0.0, 0.0, 0.0, 1.0])
         obj[:size] = values
         set_raster_pos(ctx, obj)
@@ -133,8 +133,8 @@ def _raster_pos_command(size: int, suffix: str, vector_form: bool):
 def _window_pos_command(size: int, suffix: str, vector_form: bool):
     name = f"glWindowPos{size}{suffix}{'v' if vector_form else ''}"
 
-    def window_pos(ctx, *args):
-        values = _coordinates(name, args, size, vector_form)
+    def window_pos(ctx, *_coordinates_and_surplus):
+        values = _coordinates(name, _coordinates_and_surplus, size, vector_form)
         set_window_pos(ctx, values[0], values[1], values[2] if size == 3 else 0.0)
 
     window_pos.__name__ = window_pos.__qualname__ = name
