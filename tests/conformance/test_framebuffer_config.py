@@ -160,3 +160,16 @@ def test_resize_keeps_configuration() -> None:
     with softgl.Context(4, 4, depth=False, stencil=True, alpha=False) as ctx:
         ctx.resize(8, 6)
         assert [int(GL.glGetIntegerv(getattr(GL, n))) for n in BITS[3:6]] == [0, 0, 8]
+
+
+def test_stencil_clear_value_in_its_attribute_group() -> None:
+    """GL_STENCIL_CLEAR_VALUE is state of GL_STENCIL_BUFFER_BIT (table 6.22), restored by
+    glPopAttrib; the next clear uses the restored value."""
+    calls = [lambda GL: GL.glClearStencil(3), lambda GL: GL.glPushAttrib(GL.GL_STENCIL_BUFFER_BIT),
+             lambda GL: GL.glClearStencil(7), lambda GL: GL.glPopAttrib(),
+             lambda GL: int(GL.glGetIntegerv(GL.GL_STENCIL_CLEAR_VALUE)),
+             lambda GL: GL.glClear(GL.GL_STENCIL_BUFFER_BIT),
+             lambda GL: GL.glReadPixels(1, 1, 1, 1, GL.GL_STENCIL_INDEX, GL.GL_UNSIGNED_BYTE)]
+    ours, mesa = _both_run(calls, stencil=True)
+    assert [(r.error, r.value) for r in ours] == [(r.error, r.value) for r in mesa]
+    assert ours[4].value == 3 and ours[6].value == b"\x03"
