@@ -477,6 +477,23 @@ def test_clipped_to_small_viewport_vs_mesa(mesa):
     assert cols.min() == 8 and cols.max() == 23
 
 
+def test_lines_outside_one_plane_vs_mesa(mesa):
+    """Section 2.12: a segment with both ends outside the same view-volume plane is discarded,
+    also when it runs parallel to that plane (vertical beyond x = w, horizontal beyond y = -w,
+    beyond the far plane), where a small viewport leaves window pixels it could light."""
+    w, h = 32, 16
+    vp = (0, 0, 16, 8)
+    clip = np.array([[1.5, -0.5, 0, 1], [1.5, 0.5, 0, 1],
+                     [-0.5, -1.25, 0, 1], [0.5, -1.25, 0, 1],
+                     [-0.5, 0.25, 1.5, 1], [0.5, 0.25, 1.5, 1],
+                     [1.5, 0.75, 0, 1], [1.75, -0.5, 0, 1]])
+    rgba = np.array([[1, 0, 0, 1], [0, 1, 0, 1]] * 4, float)
+    mc, _ = mesa_draw(w, h, GL_LINES, clip, rgba, viewport=vp)
+    oc, _ = softgl_lines(w, h, "lines", clip, rgba, viewport=vp)
+    assert not mc.any()
+    np.testing.assert_array_equal(oc, mc)
+
+
 @pytest.mark.parametrize("grid", [0.5, 0.25, 1 / 256, 1 / 512])
 def test_points_vs_mesa(mesa, grid):
     """Points on pixel centres, edges, corners and anywhere; colours and depth exact."""

@@ -8,7 +8,8 @@ What Mesa does (gallium draw module ``draw_pipe_clip.c``, ``do_clip_line`` / ``c
 reproduced in behaviour and verified against OSMesa in ``tests/kernels/test_lines.py``):
 
 * Arithmetic is float32 (the draw module's vertex format).
-* A line whose endpoints are both inside passes through untouched.  Otherwise, for every
+* A line whose endpoints are both inside passes through untouched; one whose endpoints are
+  both outside the same plane is dropped.  Otherwise, for every
   view-volume plane with distance d = w -/+ coord (outcode order x <= w, x >= -w, y <= w,
   y >= -w, z >= -w, z <= w): if d1 < 0, t1 = max(t1, d1 / (d1 - d0)); if d0 < 0,
   t0 = max(t0, d0 / (d0 - d1)); the line is dropped as soon as t0 + t1 >= 1.  An endpoint
@@ -79,9 +80,12 @@ def clip_lines(
         finite = np.isfinite(p32).all(axis=(1, 2))
         clipped0 = out0.any(axis=1)
         clipped1 = out1.any(axis=1)
+        # Both endpoints outside one plane: rejected before any t is computed (Mesa's
+        # clip_line; a segment parallel to that plane would give d0 / (d0 - d1) = -inf).
+        outside_one_plane = (out0 & out1).any(axis=1)
         # Mesa drops the segment as soon as the running t0 + t1 reaches 1; the final sums
         # are the running maxima, so testing the final values is the same.
-        keep = finite & ~(t0 + t1 >= 1) & ~np.isnan(t0) & ~np.isnan(t1)
+        keep = finite & ~outside_one_plane & ~(t0 + t1 >= 1) & ~np.isnan(t0) & ~np.isnan(t1)
     idx = np.flatnonzero(keep)
     out_pos = pos[idx].copy()
     out_var = var[idx].copy()
