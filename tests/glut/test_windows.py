@@ -17,7 +17,7 @@ from runner.conftest import ReferenceRun, reference_command, reference_env
 from softgl.runner import RunOptions, run_program
 
 PROGRAM = Path(__file__).resolve().parent / "programs" / "depth_modes.py"
-MODES = ("", "nodepth", "nodepth alpha", "alpha")
+MODES = ("", "nodepth", "nodepth alpha", "alpha", "stencil alpha")
 
 
 @pytest.fixture(scope="module")
@@ -47,9 +47,12 @@ def test_display_mode_matches_freeglut(modes: str, freeglut_runs, tmp_path: Path
     assert stdout.getvalue() == real_stdout
     # what freeglut gives, worked out: alpha and depth only when asked for, double-buffered
     depth = "nodepth" not in modes
-    alpha = "alpha" in modes
-    assert real_stdout.split("\n")[0] == (f"bits [True, {alpha}, {depth}, False, True] alpha "
-                                          f"{8 if alpha else 0} depth {depth}")
+    alpha = 8 if "alpha" in modes else 0
+    stencil = 8 if "stencil" in modes else 0
+    lines = real_stdout.splitlines()
+    assert lines[0] == f"bits [8, {alpha}, {stencil}, 1] depth {depth} alpha {alpha} stencil {stencil} depth {depth}"
+    if stencil:
+        assert lines[1] == "stencil b'\\xa5\\xa5'"   # the clear value masked to 8 bits
     with Image.open(result.frames[0]) as im:
         ours = np.asarray(im.convert("RGB"))
     compare.assert_images_match(ours, frames[0], f"depth_modes {modes}")

@@ -1,5 +1,5 @@
 """Depth test enabled in windows with and without GLUT_DEPTH (environment DEPTH_MODES: words
-"nodepth" and / or "alpha"): a near quad, then far triangles, lines and points drawn over it.
+"nodepth", "alpha", "stencil" (with a depth buffer: freeglut's visuals on Mesa pair them)): a near quad, then far triangles, lines and points drawn over it.
 Prints the framebuffer's bits (without a depth buffer the depth test always passes)."""
 import os
 import sys
@@ -10,6 +10,7 @@ from OpenGL.GLUT import *
 MODES = os.environ.get("DEPTH_MODES", "").split()
 WITH_DEPTH = "nodepth" not in MODES
 ALPHA = "alpha" in MODES
+STENCIL = "stencil" in MODES
 
 
 def display():
@@ -33,15 +34,21 @@ def display():
     glVertex3f(-0.9, 0.0, 0.9)
     glVertex3f(0.9, 0.1, 0.9)
     glEnd()
-    names = ("GL_RED_BITS", "GL_ALPHA_BITS", "GL_DEPTH_BITS", "GL_STENCIL_BITS", "GL_DOUBLEBUFFER")
-    # freeglut's GLUT_DEPTH visual on Mesa has 32 depth bits, softgl's 24: print presence only
-    print("bits", [bool(glGetIntegerv(globals()[n])) for n in names],
-          "alpha", glutGet(GLUT_WINDOW_ALPHA_SIZE), "depth", bool(glutGet(GLUT_WINDOW_DEPTH_SIZE)))
+    names = ("GL_RED_BITS", "GL_ALPHA_BITS", "GL_STENCIL_BITS", "GL_DOUBLEBUFFER")
+    # freeglut's GLUT_DEPTH-only visual on Mesa has 32 depth bits, softgl's 24: presence only
+    print("bits", [int(glGetIntegerv(globals()[n])) for n in names], "depth", bool(glGetIntegerv(GL_DEPTH_BITS)),
+          "alpha", glutGet(GLUT_WINDOW_ALPHA_SIZE), "stencil", glutGet(GLUT_WINDOW_STENCIL_SIZE),
+          "depth", bool(glutGet(GLUT_WINDOW_DEPTH_SIZE)))
+    if STENCIL:
+        glClearStencil(0x1A5)
+        glClear(GL_STENCIL_BUFFER_BIT)
+        print("stencil", glReadPixels(3, 3, 2, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE))
     glutSwapBuffers()
 
 
 glutInit(sys.argv)
-glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB | (GLUT_DEPTH if WITH_DEPTH else 0) | (GLUT_ALPHA if ALPHA else 0))
+glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB | (GLUT_DEPTH if WITH_DEPTH else 0) | (GLUT_ALPHA if ALPHA else 0)
+                    | (GLUT_STENCIL if STENCIL else 0))
 glutInitWindowSize(48, 40)
 glutCreateWindow(b"depth modes")
 glutDisplayFunc(display)
