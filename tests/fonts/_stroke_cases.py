@@ -112,10 +112,15 @@ def text(GL, glut, font) -> dict[str, np.ndarray]:
     place()
     tokens, verts = _capture(GL, lambda: glut.string(font, TEXT))
     matrix = np.asarray(GL.glGetFloatv(GL.GL_MODELVIEW_MATRIX), np.float32).reshape(4, 4)
+    _setup(GL)                      # larger: the lines run off the view volume and are clipped
+    GL.glTranslatef(-100.0, 60.0, 0.0)
+    GL.glScalef(0.25, 0.5, 1.0)
+    clipped_tokens, clipped_verts = _capture(GL, lambda: glut.string(font, TEXT))
     place()
     GL.glViewport(0, 0, 256, 256)
     GL.glClearColor(0, 0, 0, 1)
     GL.glClear(GL.GL_COLOR_BUFFER_BIT)
     GL.glColor3f(1, 1, 1)
     glut.string(font, TEXT)
-    return {"tokens": tokens, "verts": verts, "matrix": matrix, "pixels": _red(GL, 256, 256)}
+    return {"tokens": tokens, "verts": verts, "matrix": matrix, "pixels": _red(GL, 256, 256),
+            "clipped_tokens": clipped_tokens, "clipped_verts": clipped_verts}

@@ -5,8 +5,8 @@ freeglut 3.4 + Mesa (llvmpipe, GLX under Xvfb).
 (PYOPENGL_PLATFORM=glx while this pytest process uses osmesa); the same cases run here on
 softgl.Context. Compared, read back in feedback mode: every code 0..255 (and -1, 256) drawn
 alone with glutStrokeCharacter, vertex for vertex, and the translation it leaves on the
-modelview; GLUT_STROKE_FONT_DRAW_JOIN_DOTS; a multi-line glutStrokeString, the matrix after
-it and its pixels (1-pixel lines, pixel for pixel against llvmpipe); glutStrokeHeight,
+modelview; GLUT_STROKE_FONT_DRAW_JOIN_DOTS; a multi-line glutStrokeString (also running off
+the view volume, clipped), the matrix after it and its pixels (1-pixel lines, pixel for pixel against llvmpipe); glutStrokeHeight,
 glutStrokeWidth of every code, glutStrokeLength.
 
 Known differences (docs/CONFORMANCE.md): softgl's glyphs are Hershey's. Six of freeglut's are
@@ -115,6 +115,11 @@ def test_text_matches_freeglut(freeglut, name):
     np.testing.assert_array_equal(_tokens(ours["tokens"]), freeglut[f"{name}/text/tokens"])
     np.testing.assert_allclose(ours["verts"], freeglut[f"{name}/text/verts"], rtol=0, atol=1e-4)
     np.testing.assert_allclose(ours["matrix"], freeglut[f"{name}/text/matrix"], rtol=0, atol=1e-4)
+    theirs = freeglut[f"{name}/text/clipped_tokens"]
+    assert 100 < len(theirs) < len(freeglut[f"{name}/text/tokens"])
+    np.testing.assert_array_equal(_tokens(ours["clipped_tokens"]), theirs)
+    np.testing.assert_allclose(ours["clipped_verts"], freeglut[f"{name}/text/clipped_verts"],
+                               rtol=0, atol=1e-3)
     assert freeglut[f"{name}/text/pixels"].sum() > 1000
     np.testing.assert_array_equal(ours["pixels"], freeglut[f"{name}/text/pixels"])
 
