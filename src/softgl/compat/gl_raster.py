@@ -141,7 +141,7 @@ def glPolygonMode(ctx, face, mode):
 
 @command
 def glLineWidth(ctx, width):
-    # Section 3.4.2: width > 0. Recorded; lines are rasterised 1 pixel wide (docs/CONFORMANCE.md).
+    # Section 3.4.2: width > 0. Read back as given; kernels/lines.py clamps and rounds it as llvmpipe.
     if not float(width) > 0.0:
         raise invalid_value("line width must be positive")
     ctx.state.raster.line_width = float(width)
@@ -149,7 +149,7 @@ def glLineWidth(ctx, width):
 
 @command
 def glPointSize(ctx, size):
-    # Section 3.3: size > 0. Recorded; points are rasterised 1 pixel wide.
+    # Section 3.3: size > 0. Read back as given; kernels/lines.py clamps and rounds it as llvmpipe.
     if not float(size) > 0.0:
         raise invalid_value("point size must be positive")
     ctx.state.raster.point_size = float(size)

@@ -322,7 +322,8 @@ def screen_lines(state: GLState, batch: VertexBatch, framebuffer_height: int) ->
 
 
 def screen_points(state: GLState, batch: VertexBatch, framebuffer_height: int) -> ScreenPoints:
-    """Section 3.3: size-1 points; a point outside the view volume is discarded."""
+    """Section 3.3: points (of glPointSize, drawn by kernels/lines.py); a point outside the view
+    volume is discarded, whatever its size."""
     clip, colours, sequence = _colour_vertices(state, batch)
     keep = sequence[clip_points(clip[sequence])]
     window = to_window_f32(clip[keep], state.raster.viewport, state.raster.depth_range, framebuffer_height)
