@@ -32,7 +32,8 @@ def test_every_piece_of_state_declares_its_groups():
 
 
 def _saved_paths(group):
-    return sorted(".".join(map(str, path)) for path, _ in attrib.save(GLState(), frozenset({group})))
+    return sorted(".".join(map(str, path + (name,)))
+                  for path, values in attrib.save(GLState(), frozenset({group})) for name, _ in values)
 
 
 def test_groups_hold_the_fields_of_the_spec_tables():
