@@ -5,7 +5,7 @@ import numpy as np
 from tests.conformance.compare import assert_images_match
 from tests.conformance.mesa import mesa_run, render_mesa, require_mesa
 from tests.conformance.scenes import camera, draw_sphere, light, lit, material
-from tests.conformance.softgl_side import render_softgl, softgl_run
+from tests.conformance.softgl_side import render_softgl, softgl_module, softgl_run
 
 
 def _steps():
@@ -424,3 +424,24 @@ def test_attrib_stacks_between_begin_end_and_in_display_lists_match_mesa():
     values = [np.asarray(r.value).tolist() for r in ours]
     assert values == [np.asarray(r.value).tolist() for r in mesa]
     assert values[2:] == [[0, 0], None, 0, [1, 0], 4, [0, 1]]
+
+
+def test_softgl_extensions_belong_to_the_lighting_group():
+    """softgl's GL_SPECULAR_MODEL_SOFTGL is light-model state and GL_PHONG_SOFTGL a shade model:
+    both in the lighting group (table 6.9's light model and shade model rows), nowhere else."""
+    GL = softgl_module()
+    steps = [
+        lambda GL: (GL.glLightModeli(GL.GL_SPECULAR_MODEL_SOFTGL, GL.GL_REFLECTION_SOFTGL),
+                    GL.glShadeModel(GL.GL_PHONG_SOFTGL), GL.glPushAttrib(GL.GL_LIGHTING_BIT),
+                    GL.glLightModeli(GL.GL_SPECULAR_MODEL_SOFTGL, GL.GL_HALF_VECTOR_SOFTGL),
+                    GL.glShadeModel(GL.GL_FLAT), GL.glPopAttrib(),
+                    GL.glGetIntegerv(GL.GL_SPECULAR_MODEL_SOFTGL), GL.glGetIntegerv(GL.GL_SHADE_MODEL))[-2:],
+        lambda GL: (GL.glPushAttrib(GL.GL_ALL_ATTRIB_BITS & ~GL.GL_LIGHTING_BIT),
+                    GL.glLightModeli(GL.GL_SPECULAR_MODEL_SOFTGL, GL.GL_HALF_VECTOR_SOFTGL),
+                    GL.glShadeModel(GL.GL_FLAT), GL.glPopAttrib(),
+                    GL.glGetIntegerv(GL.GL_SPECULAR_MODEL_SOFTGL), GL.glGetIntegerv(GL.GL_SHADE_MODEL))[-2:],
+    ]
+    results = softgl_run(steps)
+    assert [r.error for r in results] == [0, 0]
+    assert [list(map(int, r.value)) for r in results] == [
+        [GL.GL_REFLECTION_SOFTGL, GL.GL_PHONG_SOFTGL], [GL.GL_HALF_VECTOR_SOFTGL, GL.GL_FLAT]]
