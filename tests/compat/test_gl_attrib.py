@@ -445,3 +445,21 @@ def test_softgl_extensions_belong_to_the_lighting_group():
     assert [r.error for r in results] == [0, 0]
     assert [list(map(int, r.value)) for r in results] == [
         [GL.GL_REFLECTION_SOFTGL, GL.GL_PHONG_SOFTGL], [GL.GL_HALF_VECTOR_SOFTGL, GL.GL_FLAT]]
+
+
+def test_draw_and_read_buffers_start_at_the_back_buffer_when_there_is_one():
+    """Section 4.2.1 / 4.3.2: GL_DRAW_BUFFER and GL_READ_BUFFER start as GL_BACK in a
+    double-buffered context (GL_FRONT in a single-buffered one, as Mesa's OSMesa answers in the
+    group tests above); the colour-buffer and pixel-mode groups restore them."""
+    import softgl
+    GL = softgl_module()
+    with softgl.Context(8, 8, double_buffered=True):
+        initial = [int(GL.glGetIntegerv(GL.GL_DRAW_BUFFER)), int(GL.glGetIntegerv(GL.GL_READ_BUFFER))]
+        GL.glPushAttrib(GL.GL_COLOR_BUFFER_BIT | GL.GL_PIXEL_MODE_BIT)
+        GL.glDrawBuffer(GL.GL_FRONT)
+        GL.glReadBuffer(GL.GL_FRONT)
+        changed = [int(GL.glGetIntegerv(GL.GL_DRAW_BUFFER)), int(GL.glGetIntegerv(GL.GL_READ_BUFFER))]
+        GL.glPopAttrib()
+        restored = [int(GL.glGetIntegerv(GL.GL_DRAW_BUFFER)), int(GL.glGetIntegerv(GL.GL_READ_BUFFER))]
+    assert initial == restored == [0x405, 0x405]     # GL_BACK
+    assert changed == [0x404, 0x404]                 # GL_FRONT
