@@ -1,8 +1,9 @@
 """softgl installed read-only and run by a user with no writable home, for real: the package
-and HOME are in a directory nobody can write -- a read-only bind mount in a private mount
-namespace (``unshare --mount``) when the tests run as root, since root writes through any
-mode bits, or mode a-w otherwise -- and only TMPDIR is writable. One cold compile serves the
-tests of softgl.kernels.cache and ``softgl warmup``."""
+and HOME are in a directory the process cannot write, and only TMPDIR is writable. Root writes
+through any mode bits, so as root the directory is a read-only bind mount in a private mount
+namespace (``unshare --mount``), or, where mounting is not allowed (an unprivileged container),
+the run is as ``nobody`` (setpriv) on a tree of mode a-w; as any other user, mode a-w. One cold
+compile serves the tests of softgl.kernels.cache and ``softgl warmup``."""
 from __future__ import annotations
 
 import functools
@@ -41,13 +42,14 @@ LEFT_RIGHT = "[(255, 0, 0)] [(51, 102, 153)]"
 
 # as root: make $0 read-only in a new mount namespace, then run the command
 _READ_ONLY_MOUNT = 'mount --bind "$0" "$0" && mount -o remount,ro,bind "$0" "$0" && exec "$@"'
+NOBODY = 65534
 
 
 @dataclass
 class Install:
     read_only: Path  # holds site/ (the softgl package) and home/ (HOME)
     tmp: Path        # TMPDIR, the only writable place
-    as_root: bool
+    how: str         # "mount", "nobody" or "chmod" (see the module's docstring)
 
     @property
     def root(self) -> Path:
@@ -63,18 +65,24 @@ class Install:
 
     @property
     def temp_cache(self) -> Path:
-        return self.tmp / f"softgl-numba-{os.getuid()}"
+        return self.tmp / f"softgl-numba-{NOBODY if self.how == 'nobody' else os.getuid()}"
+
+    def command(self, *args: str) -> list[str]:
+        cmd = [sys.executable, *args]
+        if self.how == "mount":
+            return [shutil.which("unshare") or "unshare", "--mount", "sh", "-c", _READ_ONLY_MOUNT,
+                    str(self.read_only), *cmd]
+        if self.how == "nobody":
+            return [shutil.which("setpriv") or "setpriv", f"--reuid={NOBODY}", f"--regid={NOBODY}",
+                    "--clear-groups", *cmd]
+        return cmd
 
     def run(self, *args: str) -> subprocess.CompletedProcess:
         """``python args...`` as the user of this install (no NUMBA_CACHE_DIR, no XDG dirs)."""
         env = {"PATH": os.environ.get("PATH", "/usr/bin:/bin"), "HOME": str(self.home),
                "TMPDIR": str(self.tmp), "PYTHONPATH": str(self.root), "SOFTGL_HEADLESS": "1"}
-        cmd = [sys.executable, *args]
-        if self.as_root:
-            unshare = shutil.which("unshare")
-            assert unshare, "running as root: unshare (util-linux) is needed for a read-only mount"
-            cmd = [unshare, "--mount", "sh", "-c", _READ_ONLY_MOUNT, str(self.read_only), *cmd]
-        return subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=900, cwd=self.tmp)
+        return subprocess.run(self.command(*args), env=env, capture_output=True, text=True,
+                              timeout=900, cwd=self.tmp)
 
 
 def _read_only_tree(path: Path) -> None:
@@ -94,10 +102,23 @@ def make_install() -> Install:
     (root / "program.py").write_text(FRAME_PROGRAM)
     (read_only / "home").mkdir()
     tmp.mkdir()
-    as_root = os.geteuid() == 0
-    if not as_root:
+    if os.geteuid() != 0:
         _read_only_tree(read_only)
-    return Install(read_only, tmp, as_root)
+        return Install(read_only, tmp, "chmod")
+    install = Install(read_only, tmp, "mount")
+    probe = install.run("-c", "import os; open(os.path.join(os.environ['HOME'], 'x'), 'w')")
+    if "Read-only file system" in probe.stderr:
+        return install
+    # no mount namespace here: an unprivileged user on an a-w tree
+    base.chmod(0o755)
+    tmp.chmod(0o1777)
+    _read_only_tree(read_only)
+    install = Install(read_only, tmp, "nobody")
+    probe = install.run("-c", "import numba, numpy")
+    assert probe.returncode == 0, (
+        "running as root without mount namespaces: cannot run Python as nobody to test a "
+        f"read-only install ({probe.stderr.strip()[-300:]})")
+    return install
 
 
 @dataclass

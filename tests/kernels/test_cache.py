@@ -65,6 +65,14 @@ def test_a_temp_dir_others_can_write_is_not_used(unwritable, temp_root):
     assert str(path) in notice
 
 
+def test_nowhere_writable_is_one_clear_error(unwritable, monkeypatch):
+    monkeypatch.setattr(tempfile, "tempdir", str(unwritable))
+    with pytest.raises(RuntimeError) as info:
+        cache.choose_cache_dir({"XDG_CACHE_HOME": str(unwritable)}, unwritable)
+    assert str(info.value) == ("softgl: no writable directory for numba's kernel cache (the package, "
+                               "~/.cache, the temporary directory): set NUMBA_CACHE_DIR to one")
+
+
 def test_set_cache_dir_updates_numba_already_imported(tmp_path):
     import numba.core.config as config
 

@@ -62,22 +62,20 @@ def temporary_cache_dir() -> tuple[Path, bool]:
     owns or can write into (a name squatted in a shared /tmp) is never used; a fresh
     ``mkdtemp`` directory replaces it."""
     uid = os.getuid() if hasattr(os, "getuid") else 0
-    path = Path(tempfile.gettempdir()) / f"softgl-numba-{uid}"
     try:
-        path.mkdir(mode=0o700)
-        created = True
-    except FileExistsError:
-        created = False
-    except OSError:
-        return Path(tempfile.mkdtemp(prefix="softgl-numba-")), True
-    try:
+        path = Path(tempfile.gettempdir()) / f"softgl-numba-{uid}"
+        try:
+            path.mkdir(mode=0o700)
+            created = True
+        except FileExistsError:
+            created = False
         st = path.lstat()
-        own = stat.S_ISDIR(st.st_mode) and st.st_uid == uid and not st.st_mode & 0o022
-    except OSError:
-        own = False
-    if own and writable(path):
-        return path, created
-    return Path(tempfile.mkdtemp(prefix="softgl-numba-")), True
+        if stat.S_ISDIR(st.st_mode) and st.st_uid == uid and not st.st_mode & 0o022 and writable(path):
+            return path, created
+        return Path(tempfile.mkdtemp(prefix="softgl-numba-")), True
+    except OSError:  # includes gettempdir's "No usable temporary directory"
+        raise RuntimeError(f"softgl: no writable directory for numba's kernel cache (the package, "
+                           f"~/.cache, the temporary directory): set {CACHE_ENV} to one") from None
 
 
 def choose_cache_dir(environ: Mapping[str, str], package_cache: Path = PACKAGE_CACHE
@@ -139,7 +137,11 @@ def configure() -> None:
     if _configured:
         return
     _configured = True
-    path, notice = choose_cache_dir(os.environ)
+    numba_config = sys.modules.get("numba.core.config")
+    if getattr(numba_config, "CACHE_DIR", ""):  # set in code after importing numba
+        path, notice = None, None
+    else:
+        path, notice = choose_cache_dir(os.environ)
     if path is not None:
         set_cache_dir(path)
     if notice:
