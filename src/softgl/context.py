@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .compat import core
+from .compat.gl_lists import ListNames
 from .framebuffer import Framebuffer
 from .state.context import GLState
 
@@ -35,7 +36,7 @@ class Context:
         self.error = 0                 # the GL error flag (section 2.5)
         self.in_begin_end = False
         self.checks_suspended = False  # PyOpenGL does not check errors between glBegin and glEnd
-        self.display_lists: dict = {}  # name -> DisplayList (compat/gl_lists.py)
+        self.display_lists = ListNames()  # compat/gl_lists.py
         self.compiling_list = None     # the DisplayList between glNewList and glEndList
         self.replaying_list = 0        # glCallList nesting depth
         self.attrib_stack: list = []   # glPushAttrib (compat/gl_attrib.py)

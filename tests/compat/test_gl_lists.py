@@ -78,3 +78,64 @@ def test_list_queries_and_errors_match_mesa():
             assert a is not None and int(np.asarray(a).ravel()[0]) == int(np.asarray(b).ravel()[0]), (i, a, b)
     # The spec's codes, written out: INVALID_VALUE 0x501, INVALID_ENUM 0x500, INVALID_OPERATION 0x502.
     assert [r.error for r in ours][3:6] == [0x501, 0x500, 0x502]
+
+
+def test_list_names_match_mesa():
+    # Section 5.4: glGenLists reserves unused names (Mesa: above the highest name used so far,
+    # which glDeleteLists does not lower); a reserved name is a list; glDeleteLists forgets a
+    # range, whatever in it exists.
+    require_mesa()
+    steps = [
+        lambda GL: GL.glGenLists(3),
+        lambda GL: GL.glDeleteLists(2, 1),
+        lambda GL: GL.glGenLists(1),
+        lambda GL: GL.glGenLists(2),
+        lambda GL: [GL.glIsList(n) for n in range(8)],
+        lambda GL: GL.glNewList(100, GL.GL_COMPILE),
+        lambda GL: GL.glIsList(100),                          # not a list before glEndList
+        lambda GL: GL.glEndList(),
+        lambda GL: GL.glGenLists(10),
+        lambda GL: GL.glDeleteLists(103, 4),                  # splits the reserved 101..110
+        lambda GL: [GL.glIsList(n) for n in range(99, 113)],
+        lambda GL: GL.glDeleteLists(1, 200),                  # (Mesa visits every name of a range)
+        lambda GL: [GL.glIsList(n) for n in (1, 4, 100, 110)],
+        lambda GL: GL.glGenLists(1),
+        lambda GL: GL.glIsList(111),
+        lambda GL: GL.glNewList(2 ** 32 - 2, GL.GL_COMPILE),
+        lambda GL: GL.glEndList(),
+        lambda GL: GL.glGenLists(5),          # no room above: the first free names from 1
+        lambda GL: [GL.glIsList(n) for n in (1, 5, 6, 2 ** 32 - 2)],
+    ]
+    ours, mesa = softgl_run(steps), mesa_run(steps)
+    assert [r.error for r in ours] == [r.error for r in mesa] == [0] * len(steps)
+    for i, (a, b) in enumerate(zip(ours, mesa)):
+        assert np.array_equal(np.asarray(a.value, dtype=object).astype(float),
+                              np.asarray(b.value, dtype=object).astype(float)) if b.value is not None \
+            else a.value is None, (i, a.value, b.value)
+    assert ours[13].value == 111
+
+
+def test_list_name_work_does_not_grow_with_ranges_or_names():
+    # 20,000 glGenLists(1) and one glDeleteLists over 2^31 - 1 names. Searching from name 1 on
+    # every call (quadratic) and visiting every name of the range took minutes (Mesa too visits
+    # the range: 90 s); a hang guard, not a timing: the work is proportional to the names that
+    # exist.
+    import threading
+
+    import softgl
+    from softgl import GL
+
+    ctx = softgl.Context(8, 8)
+    names = []
+
+    def work():
+        ctx.make_current()
+        names.extend(GL.glGenLists(1) for _ in range(20000))
+        GL.glDeleteLists(1, 2 ** 31 - 1)
+        names.append(GL.glIsList(20000))
+
+    worker = threading.Thread(target=work, daemon=True)
+    worker.start()
+    worker.join(60)
+    assert not worker.is_alive(), "list name allocation hangs"
+    assert names == [*range(1, 20001), 0]

@@ -7,7 +7,7 @@ Vertex arrays drawn inside a list are dereferenced when it is compiled, as the s
 """
 from __future__ import annotations
 
-import builtins
+import bisect
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -23,11 +23,77 @@ CALL_LISTS_TYPES = {int(C["GL_BYTE"]): np.int8, int(C["GL_UNSIGNED_BYTE"]): np.u
                     int(C["GL_FLOAT"]): np.float32}
 
 
+MAX_LIST_NAME = 2 ** 32 - 1     # list names are GLuint
+
+
 @dataclass
 class DisplayList:
     name: int
     execute: bool                          # GL_COMPILE_AND_EXECUTE
     calls: list = field(default_factory=list)
+
+
+@dataclass
+class ListNames:
+    """Section 5.4's name space: the lists glEndList defined (by name), the names glGenLists
+    reserved as sorted, disjoint ranges [start, stop) (a reserved name is a list, an empty one,
+    without costing anything per name), and the highest name ever used."""
+    lists: dict = field(default_factory=dict)
+    reserved: list = field(default_factory=list)
+    highest: int = 0
+
+    def __contains__(self, name: int) -> bool:
+        if name in self.lists:
+            return True
+        i = bisect.bisect_right(self.reserved, [name, MAX_LIST_NAME + 1]) - 1
+        return i >= 0 and self.reserved[i][0] <= name < self.reserved[i][1]
+
+    def get(self, name: int):
+        return self.lists.get(name)
+
+    def define(self, display_list: DisplayList) -> None:
+        self.lists[display_list.name] = display_list
+        self.highest = max(self.highest, display_list.name)
+
+    def reserve(self, n: int) -> int:
+        """n unused consecutive names, reserved; their first, or 0 when there are none. As in
+        Mesa, the names above the highest one used so far (deleting lists does not lower it),
+        else the first gap wide enough."""
+        first = self.highest + 1 if self.highest + n <= MAX_LIST_NAME else self._first_gap(n)
+        if first and self.reserved and self.reserved[-1][1] == first:
+            self.reserved[-1][1] += n          # glGenLists(1) after glGenLists(1): one range
+        elif first:
+            bisect.insort(self.reserved, [first, first + n])
+        if first:
+            self.highest = max(self.highest, first + n - 1)
+        return first
+
+    def _first_gap(self, n: int) -> int:
+        used = sorted([[name, name + 1] for name in self.lists] + self.reserved)
+        candidate = 1
+        for start, stop in used:
+            if start - candidate >= n:
+                break
+            candidate = max(candidate, stop)
+        return candidate if candidate + n - 1 <= MAX_LIST_NAME else 0
+
+    def delete(self, first: int, n: int) -> None:
+        """Forget names [first, first + n): time proportional to the names that exist."""
+        stop = first + n
+        names = range(first, stop) if n <= len(self.lists) else \
+            [name for name in self.lists if first <= name < stop]
+        for name in names:
+            self.lists.pop(name, None)
+        lo, hi = self._span(first, stop)
+        self.reserved[lo:hi] = [r for start, end in self.reserved[lo:hi]
+                                for r in ([start, first], [stop, end]) if r[0] < r[1]]
+
+    def _span(self, first: int, stop: int) -> tuple[int, int]:
+        """The slice of `reserved` whose ranges overlap [first, stop)."""
+        lo = bisect.bisect_left(self.reserved, [first, 0])
+        if lo and self.reserved[lo - 1][1] > first:
+            lo -= 1
+        return lo, bisect.bisect_left(self.reserved, [stop, 0])
 
 
 @command(error_result=0)
@@ -37,13 +103,7 @@ def glGenLists(ctx, range):
         raise invalid_value("negative range")
     if n == 0:
         return 0
-    # The first run of n unused names (list names start at 1).
-    first = 1
-    while any(first + i in ctx.display_lists for i in builtins.range(n)):
-        first += 1
-    for i in builtins.range(n):
-        ctx.display_lists[first + i] = DisplayList(first + i, False)
-    return first
+    return ctx.display_lists.reserve(n)
 
 
 @command
@@ -63,7 +123,7 @@ def glEndList(ctx):
     if ctx.compiling_list is None:
         raise invalid_operation("glEndList without glNewList")
     done, ctx.compiling_list = ctx.compiling_list, None
-    ctx.display_lists[done.name] = done      # replaces the old contents only now
+    ctx.display_lists.define(done)           # replaces the old contents only now
 
 
 def execute_list(ctx, name: int) -> None:
@@ -117,8 +177,7 @@ def glDeleteLists(ctx, list, range):
     n = int(range)
     if n < 0:
         raise invalid_value("negative range")
-    for name in builtins.range(int(list), int(list) + n):
-        ctx.display_lists.pop(name, None)
+    ctx.display_lists.delete(int(list), n)
 
 
 @command(error_result=0)
