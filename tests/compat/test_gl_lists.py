@@ -139,3 +139,30 @@ def test_list_name_work_does_not_grow_with_ranges_or_names():
     worker.join(60)
     assert not worker.is_alive(), "list name allocation hangs"
     assert names == [*range(1, 20001), 0]
+
+
+def _translating_list(x, y, z):
+    def compile_(name):
+        return [lambda GL: GL.glNewList(name, GL.GL_COMPILE), lambda GL: GL.glTranslatef(x, y, z),
+                lambda GL: GL.glEndList()]
+    return compile_
+
+
+@pytest.mark.parametrize("gl_type, width", [("GL_2_BYTES", 2), ("GL_3_BYTES", 3), ("GL_4_BYTES", 4)])
+def test_call_lists_multi_byte_names_match_mesa(gl_type, width):
+    # Section 5.4: each name is `width` unsigned bytes, the first the most significant. The
+    # bytes 1, 2(, 3, 4) name 0x0102(0304); the other byte order names a list that moves y.
+    require_mesa()
+    big = int.from_bytes(bytes(range(1, width + 1)), "big")
+    little = int.from_bytes(bytes(range(1, width + 1)), "little")
+    steps = [*_translating_list(1, 0, 0)(big), *_translating_list(0, 1, 0)(little),
+             *_translating_list(0, 0, 1)(big + 7),
+             lambda GL: GL.glCallLists(1, getattr(GL, gl_type), bytes(range(1, width + 1))),
+             lambda GL: GL.glListBase(7),
+             lambda GL: GL.glCallLists(2, getattr(GL, gl_type), bytes(range(1, width + 1)) * 2),
+             lambda GL: GL.glGetFloatv(GL.GL_MODELVIEW_MATRIX)]
+    ours, mesa = softgl_run(steps), mesa_run(steps)
+    assert [r.error for r in ours] == [r.error for r in mesa] == [0] * len(steps)
+    # By hand: list `big` once (x + 1), then list big + 7 twice (z + 2).
+    np.testing.assert_array_equal(np.asarray(ours[-1].value).ravel()[12:15], [1, 0, 2])
+    np.testing.assert_array_equal(np.asarray(ours[-1].value), np.asarray(mesa[-1].value))

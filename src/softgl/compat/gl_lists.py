@@ -21,6 +21,8 @@ CALL_LISTS_TYPES = {int(C["GL_BYTE"]): np.int8, int(C["GL_UNSIGNED_BYTE"]): np.u
                     int(C["GL_SHORT"]): np.int16, int(C["GL_UNSIGNED_SHORT"]): np.uint16,
                     int(C["GL_INT"]): np.int32, int(C["GL_UNSIGNED_INT"]): np.uint32,
                     int(C["GL_FLOAT"]): np.float32}
+# Section 5.4: names of 2, 3 or 4 unsigned bytes each, the first byte the most significant.
+CALL_LISTS_BYTES = {int(C["GL_2_BYTES"]): 2, int(C["GL_3_BYTES"]): 3, int(C["GL_4_BYTES"]): 4}
 
 
 MAX_LIST_NAME = 2 ** 32 - 1     # list names are GLuint
@@ -156,9 +158,16 @@ def glCallLists(ctx, *args):
         if int(n) < 0:
             raise invalid_value("negative count")
         dtype = CALL_LISTS_TYPES.get(int(gl_type))
-        if dtype is None:
+        width = CALL_LISTS_BYTES.get(int(gl_type))
+        if dtype is None and width is None:
             raise invalid_enum("bad type")
-        if isinstance(lists, (bytes, bytearray)):
+        if width is not None:
+            raw = np.frombuffer(lists, np.uint8) if isinstance(lists, (bytes, bytearray)) \
+                else np.asarray(lists, np.uint8).ravel()
+            count = min(int(n), len(raw) // width)
+            digits = raw[:width * count].reshape(count, width).astype(np.int64)
+            names = digits @ (256 ** np.arange(width - 1, -1, -1, dtype=np.int64))
+        elif isinstance(lists, (bytes, bytearray)):
             names = np.frombuffer(lists, dtype=dtype)[:int(n)]
         else:
             names = np.asarray(lists, dtype=dtype).ravel()[:int(n)]
