@@ -463,3 +463,22 @@ def test_draw_and_read_buffers_start_at_the_back_buffer_when_there_is_one():
         restored = [int(GL.glGetIntegerv(GL.GL_DRAW_BUFFER)), int(GL.glGetIntegerv(GL.GL_READ_BUFFER))]
     assert initial == restored == [0x405, 0x405]     # GL_BACK
     assert changed == [0x404, 0x404]                 # GL_FRONT
+
+
+def test_pop_that_enables_color_material_tracks_the_current_color_as_mesa():
+    """A pop of the enable group that turns GL_COLOR_MATERIAL back on acts as glEnable: the
+    tracked material takes the current colour (section 2.14.3); with the lighting group the
+    material is restored as it was at the push. Both as in Mesa."""
+    require_mesa()
+
+    def sequence(bits):
+        return lambda GL: (GL.glColor3f(0.2, 0.4, 0.6), GL.glEnable(GL.GL_COLOR_MATERIAL),
+                           GL.glPushAttrib(bits(GL)), GL.glDisable(GL.GL_COLOR_MATERIAL), GL.glColor3f(0.9, 0.1, 0.1),
+                           GL.glDepthFunc(GL.GL_LESS), GL.glPopAttrib(), GL.glDepthFunc(GL.GL_LESS),
+                           GL.glGetMaterialfv(GL.GL_FRONT, GL.GL_DIFFUSE), GL.glIsEnabled(GL.GL_COLOR_MATERIAL))[-2:]
+
+    steps = [sequence(lambda GL: GL.GL_ENABLE_BIT), sequence(lambda GL: GL.GL_LIGHTING_BIT)]
+    ours, mesa = softgl_run(steps), mesa_run(steps)
+    values = [[np.asarray(v, float).round(6).tolist() for v in r.value] for r in ours]
+    assert values == [[np.asarray(v, float).round(6).tolist() for v in r.value] for r in mesa]
+    assert values == [[[0.9, 0.1, 0.1, 1.0], 1.0], [[0.2, 0.4, 0.6, 1.0], 1.0]]

@@ -11,6 +11,7 @@ from ..state import attrib
 from . import errors
 from .core import command, Signal
 from .enums import CONSTANTS as C
+from .gl_lighting import update_color_material
 
 MAX_ATTRIB_STACK_DEPTH = 16
 
@@ -32,13 +33,21 @@ def _groups(mask, table: dict[int, str]) -> frozenset:
 def _push(ctx, stack: list, mask, table: dict[int, str], what: str) -> None:
     if len(stack) >= MAX_ATTRIB_STACK_DEPTH:
         raise Signal(errors.STACK_OVERFLOW, f"{what} stack is full")
-    stack.append(attrib.save(ctx.state, _groups(mask, table)))
+    groups = _groups(mask, table)
+    stack.append((groups, attrib.save(ctx.state, groups)))
 
 
 def _pop(ctx, stack: list, what: str) -> None:
     if not stack:
         raise Signal(errors.STACK_UNDERFLOW, f"{what} stack is empty")
-    attrib.restore(ctx.state, stack.pop())
+    tracking = ctx.state.color_material.enabled
+    groups, saved = stack.pop()
+    attrib.restore(ctx.state, saved)
+    if ctx.state.color_material.enabled and not tracking and "lighting" not in groups:
+        # Turned back on by the enable group alone, as by glEnable: the material takes the
+        # current colour (2.14.3). With the lighting group the restored material stands (Mesa
+        # restores the enable before the material).
+        update_color_material(ctx)
 
 
 @command
