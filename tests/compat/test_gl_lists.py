@@ -166,3 +166,42 @@ def test_call_lists_multi_byte_names_match_mesa(gl_type, width):
     # By hand: list `big` once (x + 1), then list big + 7 twice (z + 2).
     np.testing.assert_array_equal(np.asarray(ours[-1].value).ravel()[12:15], [1, 0, 2])
     np.testing.assert_array_equal(np.asarray(ours[-1].value), np.asarray(mesa[-1].value))
+
+
+def test_commands_section_5_4_executes_at_once_match_mesa():
+    # Section 5.4: these commands are executed while a list is compiled, never recorded; calling
+    # the list afterwards must not repeat them (GL_CLIENT_ATTRIB_STACK_DEPTH, the unpack
+    # alignment, the client state and the names show it).
+    require_mesa()
+    state = [lambda GL: GL.glGetIntegerv(GL.GL_CLIENT_ATTRIB_STACK_DEPTH),
+             lambda GL: GL.glGetIntegerv(GL.GL_UNPACK_ALIGNMENT),
+             lambda GL: GL.glIsEnabled(GL.GL_VERTEX_ARRAY), lambda GL: GL.glIsEnabled(GL.GL_NORMAL_ARRAY),
+             lambda GL: [GL.glIsList(n) for n in range(1, 8)]]
+    steps = [
+        lambda GL: GL.glNewList(5, GL.GL_COMPILE),
+        lambda GL: GL.glPushClientAttrib(GL.GL_CLIENT_ALL_ATTRIB_BITS),
+        lambda GL: GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 2),
+        lambda GL: GL.glEnableClientState(GL.GL_VERTEX_ARRAY),
+        lambda GL: GL.glPushClientAttrib(GL.GL_CLIENT_ALL_ATTRIB_BITS),
+        lambda GL: GL.glEnableClientState(GL.GL_NORMAL_ARRAY),
+        lambda GL: GL.glPopClientAttrib(),
+        lambda GL: GL.glGenLists(2),
+        lambda GL: GL.glDeleteLists(1, 1),
+        lambda GL: GL.glFlush(),
+        lambda GL: GL.glFinish(),
+        *state,
+        lambda GL: GL.glEndList(),
+        *state,
+        lambda GL: GL.glCallList(5),
+        *state,
+        lambda GL: GL.glPopClientAttrib(),
+        lambda GL: GL.glPopClientAttrib(),                    # STACK_UNDERFLOW at once
+        *state,
+    ]
+    ours, mesa = softgl_run(steps), mesa_run(steps)
+    assert [r.error for r in ours] == [r.error for r in mesa]
+    assert [r.error for r in ours][-len(state) - 1] == 0x0504
+    for i, (a, b) in enumerate(zip(ours, mesa)):
+        if b.value is not None:
+            assert np.array_equal(np.asarray(a.value, dtype=float), np.asarray(b.value, dtype=float)), \
+                (i, a.value, b.value)
