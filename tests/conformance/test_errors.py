@@ -225,6 +225,15 @@ CASES: list[Case] = [
          spec="2.6.3", queries=(_int_q("GL_VIEWPORT"),)),
     Case("geterror_inside_begin_end", _begin_end(lambda GL: int(GL.glGetError())), INVALID_OPERATION,
          spec="2.6.3 (GetError is not among the commands allowed; it returns 0 there)", compare_value=True),
+    Case("rect_inside_begin_end",
+         _begin_end(lambda GL: GL.glRectf(0.0, 0.0, 1.0, 1.0), lambda GL: GL.glEnable(GL.GL_LIGHTING)),
+         INVALID_OPERATION, spec="2.6.3 (Rect is not allowed between Begin/End; the primitive stays open)",
+         queries=(_enabled_q("GL_LIGHTING"),)),
+    # -- glPointSize / glLineWidth: the GLfloat received must be > 0 (5e-324 and 1e-46 are 0)
+    Case("point_size_zero_as_float", lambda GL: GL.glPointSize(5e-324), INVALID_VALUE, spec="3.3",
+         setup=(lambda GL: GL.glPointSize(3.0),), queries=(_float_q("GL_POINT_SIZE"),)),
+    Case("line_width_zero_as_float", lambda GL: GL.glLineWidth(1e-46), INVALID_VALUE, spec="3.4.2",
+         setup=(lambda GL: GL.glLineWidth(2.0),), queries=(_float_q("GL_LINE_WIDTH"),)),
     # -- glClear / glDrawArrays
     Case("clear_bad_bits", lambda GL: GL.glClear(0x00000001), INVALID_VALUE, spec="4.2.3"),
     Case("drawarrays_negative_count", lambda GL: GL.glDrawArrays(GL.GL_TRIANGLES, 0, -1), INVALID_VALUE,

@@ -139,20 +139,25 @@ def glPolygonMode(ctx, face, mode):
         ctx.state.raster.polygon_mode_back = mode
 
 
+def _positive_glfloat(value, what: str) -> float:
+    """value as the GLfloat GL receives, which must be > 0 (5e-324 is 0 as a GLfloat)."""
+    with np.errstate(over="ignore"):
+        size = float(np.float32(float(value)))
+    if not size > 0.0:
+        raise invalid_value(f"{what} must be positive")
+    return size
+
+
 @command
 def glLineWidth(ctx, width):
     # Section 3.4.2: width > 0. Read back as given; kernels/lines.py clamps and rounds it as llvmpipe.
-    if not float(width) > 0.0:
-        raise invalid_value("line width must be positive")
-    ctx.state.raster.line_width = float(width)
+    ctx.state.raster.line_width = _positive_glfloat(width, "line width")
 
 
 @command
 def glPointSize(ctx, size):
     # Section 3.3: size > 0. Read back as given; kernels/lines.py clamps and rounds it as llvmpipe.
-    if not float(size) > 0.0:
-        raise invalid_value("point size must be positive")
-    ctx.state.raster.point_size = float(size)
+    ctx.state.raster.point_size = _positive_glfloat(size, "point size")
 
 
 @command

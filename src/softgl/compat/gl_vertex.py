@@ -549,6 +549,11 @@ def glArrayElement(ctx, i):
 def _make_rect(suffix: str, vector_form: bool):
     """glRect (GL 2.1 section 2.10): Begin(POLYGON), the four corners counter-clockwise, End."""
     def rect(x1, y1, x2, y2):
+        ctx = core.current()
+        if ctx.in_begin_end:
+            # Section 2.6.3: not allowed between glBegin and glEnd; the open primitive goes on.
+            core.fail(ctx, errors.INVALID_OPERATION, f, (x1, y1, x2, y2))
+            return
         glBegin(C["GL_POLYGON"])
         for x, y in ((x1, y1), (x2, y1), (x2, y2), (x1, y2)):
             _vertex(x, y, 0.0, 1.0, 2)
