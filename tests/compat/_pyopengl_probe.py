@@ -9,6 +9,8 @@ the first import of OpenGL.GL. Prints one JSON object:
   ``len(base) + k`` positional arguments (k = -1, 0, 1, 2, 3; the extra ones are None),
   whether PyOpenGL ran the call ("ok": it returned or raised GLError, i.e. reached GL) or
   rejected the arguments (the exception's class name);
+- ``sizes``: for a function taking fixed-size vectors, whether it runs with each vector one
+  element short or one element long;
 - ``names``: PyOpenGL's argument names for each function that exposes them (``pyConverterNames``
   or ``argNames`` of its wrapper, or its Python signature);
 - ``error``: the GLError PyOpenGL raises for glMaterialf(GL_FRONT, GL_SHININESS, 200).
@@ -127,6 +129,11 @@ def _sized(args, size: int):
     return tuple(a[:size] if isinstance(a, np.ndarray) else a for a in args)
 
 
+def _resized(args, delta: int):
+    """`args` with every array argument one element shorter (delta -1) or longer (+1)."""
+    return tuple(np.resize(a, a.size + delta) if isinstance(a, np.ndarray) else a for a in args)
+
+
 def _working(fn, args):
     """`args`, or the first cut of its arrays to 16, 4, 3, 2 or 1 elements that PyOpenGL takes."""
     if outcome(fn, args) == "ok" or not any(isinstance(a, np.ndarray) for a in args):
@@ -180,7 +187,13 @@ def probe_calls(names) -> tuple[dict, dict]:
             trial = (args + (None,) * max(k, 0))[:n]
             with _context(16, 16):
                 results[str(k)] = outcome(fn, trial)
-        calls[name] = {"base": [_jsonable(a) for a in args], "results": results}
+        sizes = {}
+        arrays = [a.size for a in args if isinstance(a, np.ndarray)]
+        if arrays and max(arrays) < 256:    # a fixed-size vector: one element fewer, one more
+            for label, delta in (("short", -1), ("long", 1)):
+                with _context(16, 16):
+                    sizes[label] = outcome(fn, _resized(args, delta))
+        calls[name] = {"base": [_jsonable(a) for a in args], "results": results, "sizes": sizes}
     return calls, argnames
 
 

@@ -89,6 +89,24 @@ def test_argument_counts_match_pyopengl(probe):
     assert not mismatches, "\n".join(mismatches)
 
 
+def test_vector_sizes_match_pyopengl(probe):
+    """PyOpenGL checks the size of fixed-size vectors (glColor3fv, glVertex4dv, glLoadMatrixf,
+    ...): a vector one element short or long is refused; softgl refuses the same."""
+    mismatches = []
+    checked = 0
+    for name, call in sorted(probe["calls"].items()):
+        for label, theirs in call.get("sizes", {}).items():
+            delta = -1 if label == "short" else 1
+            args = tuple(np.resize(_argument(a), a["zeros"] + delta) if isinstance(a, dict) else a
+                         for a in call["base"])
+            ours = softgl_outcome(name, args)
+            checked += 1
+            if (ours == "ok") != (theirs == "ok"):
+                mismatches.append(f"{name} with a vector {label}: PyOpenGL {theirs}, softgl {ours}")
+    assert checked > 100
+    assert not mismatches, "\n".join(mismatches)
+
+
 def test_extra_trailing_arguments_run_as_in_pyopengl(probe):
     """The issue's example: glColor3f(r, g, b, a) runs on PyOpenGL, so it runs on softgl."""
     assert probe["calls"]["glColor3f"]["results"]["1"] == "ok"

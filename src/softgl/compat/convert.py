@@ -19,6 +19,15 @@ def vector(values, count: int | None = None) -> np.ndarray:
     return arr
 
 
+def exactly(values, count: int) -> np.ndarray:
+    """A fixed-size vector argument (glColor3fv's, glLoadMatrixf's): exactly `count` values,
+    else ValueError, as PyOpenGL's wrappers check."""
+    arr = vector(values)
+    if arr.size != count:
+        raise ValueError(f"expected {count} values, got {arr.size}")
+    return arr
+
+
 def padded(values, count: int) -> np.ndarray:
     """The first `count` values, a short sequence completed with zeros. C GL reads `count`
     values whatever PyOpenGL's glLight*v / glLightModel*v / glMaterial*v were given; with

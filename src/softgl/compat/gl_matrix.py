@@ -6,7 +6,7 @@ import numpy as np
 
 from ..state import matrices
 from . import errors
-from .convert import vector
+from .convert import exactly
 from .core import command, invalid_value, lookup
 from .core import Signal
 from .enums import table
@@ -16,7 +16,7 @@ MATRIX_MODES = table(MODELVIEW="modelview", PROJECTION="projection", TEXTURE="te
 
 def _from_gl(m) -> np.ndarray:
     """16 values in GL's column-major order (or a 4x4 array as glGet returns it) -> matrix."""
-    return vector(m, 16).reshape(4, 4).T
+    return exactly(m, 16).reshape(4, 4).T
 
 
 @command

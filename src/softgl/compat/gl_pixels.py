@@ -33,7 +33,7 @@ from ..pipeline.lighting import clamp_colors, light_batch
 from ..pipeline.transform import eye_normals
 from ..state.raster_pos import PixelStore, pixel_store_of, raster_pos_of
 from . import core, gl_get
-from .convert import vector
+from .convert import exactly, vector
 from .core import command, invalid_enum, invalid_value
 from .enums import CONSTANTS as C
 
@@ -114,7 +114,7 @@ def _coordinates(name: str, args, size: int, vector_form: bool):
     args = args[:needed]
     if any(a is None for a in args):
         raise TypeError(f"{name}: coordinates must be numbers, got None")
-    return vector(args[0], size) if vector_form else vector(args, size)
+    return exactly(args[0], size) if vector_form else vector(args, size)
 
 
 def _raster_pos_command(size: int, suffix: str, vector_form: bool):

@@ -12,7 +12,7 @@ from ..pipeline.lighting import material_arrays
 from ..pipeline.records import PRIMITIVE_MODES, VertexBatch
 from ..pipeline.transform import homogeneous
 from . import core, errors
-from .convert import signed_to_float, unsigned_to_float, vector
+from .convert import exactly, signed_to_float, unsigned_to_float, vector
 from .core import command, invalid_enum, invalid_value, lookup
 from .enums import CONSTANTS as C
 from .enums import table
@@ -170,7 +170,7 @@ def glEdgeFlag(flag, *_ignored):
 
 def glEdgeFlagv(flag, *_ignored):
     """glEdgeFlagv(flag): GL 2.1 section 2.6.2, the edge flag from a one-element array."""
-    _set_edge_flag(bool(vector(flag, 1)[0]))
+    _set_edge_flag(bool(exactly(flag, 1)[0]))
 
 
 def _named(func, name: str):
@@ -196,7 +196,7 @@ def _make_vertex(n: int, suffix: str, vector_form: bool):
     pad = {2: (0.0, 1.0), 3: (1.0,), 4: ()}[n]
     if vector_form:
         def f(v, *_ignored):
-            values = tuple(vector(v, n))
+            values = tuple(exactly(v, n))
             _vertex(*(values + pad), n)
     elif n == 3:
         def f(x, y, z, *_ignored):
@@ -214,7 +214,7 @@ def _make_normal(suffix: str, vector_form: bool):
     convert = _to_float(suffix)
     if vector_form:
         def f(v, *_ignored):
-            _set_normal(convert(vector(v, 3)))
+            _set_normal(convert(exactly(v, 3)))
     elif suffix in ("f", "d"):
         def f(nx, ny, nz, *_ignored):
             _set_normal((float(nx), float(ny), float(nz)))
@@ -228,7 +228,7 @@ def _make_color(n: int, suffix: str, vector_form: bool):
     convert = _to_float(suffix)
     if vector_form:
         def f(v, *_ignored):
-            c = convert(vector(v, n))
+            c = convert(exactly(v, n))
             _set_color(c if n == 4 else c + (1.0,))
     elif n == 3:
         def f(red, green, blue, *_ignored):
@@ -560,7 +560,7 @@ def _make_rect(suffix: str, vector_form: bool):
         glEnd()
     if vector_form:
         def f(v1, v2, *_ignored):
-            a, b = vector(v1, 2), vector(v2, 2)
+            a, b = exactly(v1, 2), exactly(v2, 2)
             rect(a[0], a[1], b[0], b[1])
     else:
         def f(x1, y1, x2, y2, *_ignored):
