@@ -43,7 +43,7 @@ class Context:
         self.client_attrib_stack: list = []
         self.recorder = None           # immediate-mode vertices between glBegin and glEnd
         self.present_hook = None       # called by glFlush/glFinish (GLUT saves frames with it)
-        self._previous = None
+        self._previous: list = []      # the context current before each open `with self:`
         self.make_current()
 
     @property
@@ -113,13 +113,14 @@ class Context:
         save_image(self.image(), path)
 
     def __enter__(self) -> "Context":
-        self._previous = core.get_current_or_none()
+        self._previous.append(core.get_current_or_none())
         return self.make_current()
 
     def __exit__(self, *exc) -> None:
+        # One entry per nested `with`, so leaving the outermost restores what was current before it.
+        previous = self._previous.pop() if self._previous else None
         if core.get_current_or_none() is self:
-            core.make_current(self._previous)
-        self._previous = None
+            core.make_current(previous)
 
 
 def _flag(name: str, value) -> bool:
