@@ -36,3 +36,32 @@ def test_with_restores_interleaved_contexts_and_no_context():
         _clear_current(1.0)
     assert (_red(a), _red(b)) == (255, 153)
 
+
+
+def test_a_failing_queued_draw_names_the_batch_not_the_next_command(monkeypatch):
+    # Drawing never raises for any input (tests/pipeline/test_draw.py); should it fail anyway,
+    # the exception says the queued primitives failed, and the context goes on working.
+    import pytest
+
+    from softgl.compat.errors import DrawError, GLError
+    from softgl.pipeline import draw
+
+    ctx = softgl.Context(4, 4)
+    real = draw.draw_batch
+
+    def failing(state, framebuffer, batch):
+        raise ValueError("injected")
+
+    monkeypatch.setattr(draw, "draw_batch", failing)
+    GL.glBegin(GL.GL_TRIANGLES)
+    for v in [(0, 0), (1, 0), (0, 1)]:
+        GL.glVertex2f(*v)
+    GL.glEnd()                                 # queued, returns
+    with pytest.raises(DrawError, match="3 GL_TRIANGLES vertices queued") as info:
+        GL.glEnable(0x1234)
+    assert not isinstance(info.value, GLError)
+    monkeypatch.setattr(draw, "draw_batch", real)
+    with pytest.raises(GLError):              # the next command reports its own error again
+        GL.glEnable(0x1234)
+    _clear_current(1.0)
+    assert _red(ctx) == 255

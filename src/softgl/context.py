@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .compat import core
+from .compat.errors import DrawError
 from .compat.gl_lists import ListNames
 from .framebuffer import Framebuffer
 from .state.context import GLState
@@ -91,7 +92,15 @@ class Context:
         from .pipeline.records import merge_batches
 
         batches, self.pending = self.pending, []
-        self.draw(merge_batches(batches) if len(batches) > 1 else batches[0])
+        batch = merge_batches(batches) if len(batches) > 1 else batches[0]
+        try:
+            self.draw(batch)
+        except Exception as exc:
+            # Drawing raises for no input (the GL errors were found at the calls); should it
+            # fail, say whose primitives failed rather than blame the command that drew them.
+            raise DrawError(f"softgl could not draw the {len(batch.positions)} GL_{batch.mode.upper()} "
+                            f"vertices queued by earlier glBegin/glEnd pairs ({type(exc).__name__}: {exc}); "
+                            "they are dropped, and the command that drew them was not executed") from exc
 
     def make_current(self) -> "Context":
         core.make_current(self)

@@ -58,6 +58,11 @@ class NoContextError(Error):
     """A GL command was called with no current softgl context."""
 
 
+class DrawError(Error):
+    """Drawing primitives an earlier glEnd queued failed (a softgl bug, or no memory left): not
+    the error of the command that happened to draw them, which is not executed."""
+
+
 class Signal(Exception):
     """Raised inside a command to report a GL error; the command wrapper turns it into a GLError
     or the error flag. Never escapes softgl."""
