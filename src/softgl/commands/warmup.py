@@ -15,9 +15,7 @@ directory, not writable, another CPU).
 from __future__ import annotations
 
 import argparse
-import importlib
 import os
-import pkgutil
 import subprocess
 import sys
 from types import ModuleType
@@ -143,13 +141,13 @@ def kernels() -> Iterator[tuple[str, Any]]:
     """(module.name, dispatcher) for every numba function defined in softgl.kernels."""
     from numba.core.dispatcher import Dispatcher
 
-    import softgl.kernels as package
+    from softgl.kernels.cache import import_kernels
 
-    for info in pkgutil.iter_modules(package.__path__):
-        module = importlib.import_module(f"{package.__name__}.{info.name}")
+    for module in import_kernels():
+        short = module.__name__.rsplit(".", 1)[-1]
         for name, obj in sorted(vars(module).items()):
             if isinstance(obj, Dispatcher) and obj.py_func.__module__ == module.__name__:
-                yield f"{info.name}.{name}", obj
+                yield f"{short}.{name}", obj
 
 
 def _inlined(dispatcher: Any) -> bool:

@@ -17,14 +17,19 @@ on it prints :data:`COMPILING_NOTICE` once, and only then.
 """
 from __future__ import annotations
 
+import importlib
 import os
+import pkgutil
 import stat
 import sys
 import tempfile
 from pathlib import Path
+from types import ModuleType
 from typing import Mapping, MutableMapping, Optional, TextIO
 
 CACHE_ENV = "NUMBA_CACHE_DIR"
+NOTICE_SHOWN_ENV = "SOFTGL_COMPILE_NOTICE_SHOWN"
+"""Set once the notice is printed, so that child processes (animation workers) do not repeat it."""
 COMPILING_NOTICE = "softgl: compiling its kernels, first run only (about 20 s)..."
 PACKAGE_CACHE = Path(__file__).resolve().parent / "__pycache__"
 """numba's in-tree cache of the kernels (they all live in this package)."""
@@ -113,18 +118,29 @@ def compile_notice(stream: Optional[TextIO] = None):
     from numba.core import event
 
     class CompileNotice(event.Listener):
-        shown = False
+        shown = bool(os.environ.get(NOTICE_SHOWN_ENV))  # by the parent process
 
         def on_start(self, ev) -> None:
             py_func = getattr(ev.data.get("dispatcher"), "py_func", None)
             if not self.shown and getattr(py_func, "__module__", "").startswith("softgl."):
                 self.shown = True
+                os.environ[NOTICE_SHOWN_ENV] = "1"
                 print(COMPILING_NOTICE, file=stream if stream is not None else sys.stderr, flush=True)
 
         def on_end(self, ev) -> None:
             pass
 
     return CompileNotice()
+
+
+def import_kernels() -> list[ModuleType]:
+    """Import every kernel module: the kernels with explicit signatures compile (or load from
+    the cache) now. A parent process does this before starting workers, so that it, not each
+    worker, compiles them and says so."""
+    import softgl.kernels as package
+
+    return [importlib.import_module(f"{package.__name__}.{info.name}")
+            for info in pkgutil.iter_modules(package.__path__)]
 
 
 _configured = False

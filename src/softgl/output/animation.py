@@ -144,6 +144,9 @@ def iter_frames(scene: SceneFn, frames: int, width: int, height: int, jobs: int 
         for task in tasks:
             yield _render_task(task)
         return
+    from softgl.kernels.cache import import_kernels
+
+    import_kernels()  # a cold cache compiles here, with one notice, not once per worker
     workers = min(jobs, frames)
     threads = max(1, (os.cpu_count() or 1) // workers)
     with _pool_context().Pool(processes=workers, initializer=_init_worker,
