@@ -10,6 +10,10 @@ import os
 # ``import OpenGL`` and cannot change afterwards.
 os.environ.setdefault("PYOPENGL_PLATFORM", "osmesa")
 
+# softgl's "compiling its kernels" line would land in whichever test compiles first on a cold
+# numba cache; tests/kernels/test_cache.py checks it with the variable removed.
+os.environ.setdefault("SOFTGL_COMPILE_NOTICE", "0")
+
 # PyOpenGL 3.1.10 refers to ``ctypes.voidp`` (gone in Python 3.11) in feedback mode.
 if not hasattr(ctypes, "voidp"):
     ctypes.voidp = ctypes.c_void_p  # type: ignore[attr-defined]

@@ -97,7 +97,7 @@ def users_own(x):      # a user's numba function compiling is not softgl's notic
 users_own(1)
 import softgl.kernels.clear   # fill_buffers compiles at import (an explicit signature)
 import os
-print(softgl.kernels.clear.fill_buffers.stats.cache_misses, os.environ.get("SOFTGL_COMPILE_NOTICE_SHOWN"))
+print(softgl.kernels.clear.fill_buffers.stats.cache_misses, os.environ.get("SOFTGL_COMPILE_NOTICE"))
 """
 
 
@@ -105,26 +105,27 @@ def test_compile_notice_only_on_a_cache_miss(tmp_path):
     if os.environ.get("NUMBA_DISABLE_JIT", "0") != "0":
         pytest.skip("nothing compiles with NUMBA_DISABLE_JIT")
     env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "numba"))
+    env.pop("SOFTGL_COMPILE_NOTICE", None)  # tests/conftest.py turns it off for the suite
     (tmp_path / "prog.py").write_text(_NOTICE_PROGRAM)
     cold = subprocess.run([sys.executable, "prog.py"], cwd=tmp_path, env=env, capture_output=True, text=True)
     assert cold.returncode == 0, cold.stderr
     assert cold.stderr.splitlines() == [cache.COMPILING_NOTICE]
-    assert cold.stdout.split()[-1] == "1"  # said: a child process would not repeat it
-    assert "}) 1" in cold.stdout  # a miss
+    assert cold.stdout.split()[-1] == "0"  # said: a child process would not repeat it
+    assert "})" in cold.stdout  # a miss
     warm = subprocess.run([sys.executable, "prog.py"], cwd=tmp_path, env=env, capture_output=True, text=True)
     assert warm.returncode == 0, warm.stderr
     assert warm.stderr == ""
-    assert warm.stdout.split() == ["Counter()", "None"]  # no miss
+    assert warm.stdout.split() == ["Counter()", "None"]  # no miss, nothing said
 
 
 def test_a_child_of_a_process_that_said_it_compiles_quietly(tmp_path):
     if os.environ.get("NUMBA_DISABLE_JIT", "0") != "0":
         pytest.skip("nothing compiles with NUMBA_DISABLE_JIT")
-    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "numba"), SOFTGL_COMPILE_NOTICE_SHOWN="1")
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "numba"), SOFTGL_COMPILE_NOTICE="0")
     (tmp_path / "prog.py").write_text(_NOTICE_PROGRAM)
     child = subprocess.run([sys.executable, "prog.py"], cwd=tmp_path, env=env, capture_output=True, text=True)
     assert child.returncode == 0, child.stderr
-    assert "}) 1" in child.stdout and child.stderr == ""  # compiled, without a second notice
+    assert "})" in child.stdout and child.stderr == ""  # compiled, without a second notice
 
 
 @pytest.fixture(scope="module")

@@ -28,8 +28,9 @@ from types import ModuleType
 from typing import Mapping, MutableMapping, Optional, TextIO
 
 CACHE_ENV = "NUMBA_CACHE_DIR"
-NOTICE_SHOWN_ENV = "SOFTGL_COMPILE_NOTICE_SHOWN"
-"""Set once the notice is printed, so that child processes (animation workers) do not repeat it."""
+NOTICE_ENV = "SOFTGL_COMPILE_NOTICE"
+"""``0``: no compile notice. Set so once the notice is printed, so that child processes
+(animation workers) do not repeat it; the test suite sets it for the processes it checks."""
 COMPILING_NOTICE = "softgl: compiling its kernels, first run only (about 20 s)..."
 PACKAGE_CACHE = Path(__file__).resolve().parent / "__pycache__"
 """numba's in-tree cache of the kernels (they all live in this package)."""
@@ -118,13 +119,13 @@ def compile_notice(stream: Optional[TextIO] = None):
     from numba.core import event
 
     class CompileNotice(event.Listener):
-        shown = bool(os.environ.get(NOTICE_SHOWN_ENV))  # by the parent process
+        shown = os.environ.get(NOTICE_ENV) == "0"  # off, or said by the parent process
 
         def on_start(self, ev) -> None:
             py_func = getattr(ev.data.get("dispatcher"), "py_func", None)
             if not self.shown and getattr(py_func, "__module__", "").startswith("softgl."):
                 self.shown = True
-                os.environ[NOTICE_SHOWN_ENV] = "1"
+                os.environ[NOTICE_ENV] = "0"
                 print(COMPILING_NOTICE, file=stream if stream is not None else sys.stderr, flush=True)
 
         def on_end(self, ev) -> None:
