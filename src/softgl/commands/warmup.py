@@ -7,10 +7,10 @@ scenes that take every route of the pipeline -- clear, Gouraud, flat and per-pix
 triangles (immediate mode, glDrawArrays, glDrawElements with each index type, one draw big
 enough for the multi-threaded bands), culling and two-sided lighting, glPolygonMode's lines,
 points and filled faces, wide and thin lines and points, clipping against the view volume,
-and feedback mode -- and then checks every kernel: each must have compiled at least one
-signature and have it in numba's cache. ``--check`` renders the same scenes in a new process
-and fails if anything had to be compiled (the cache does not serve this process: wrong
-directory, not writable, another CPU).
+and feedback mode. Then it checks that every kernel has an entry in numba's cache (a kernel
+no scene reaches is named, exit status 1) and that a new process rendering the same scenes
+compiles nothing (else the cache does not serve it: another directory, not writable, another
+CPU). ``--check`` skips the rendering in this process and only checks.
 """
 from __future__ import annotations
 
