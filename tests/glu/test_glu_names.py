@@ -21,7 +21,7 @@ def _star(module: str) -> dict:
 
 IMPLEMENTED = ["gluNewQuadric", "gluDeleteQuadric", "gluQuadricNormals", "gluQuadricDrawStyle",
                "gluQuadricOrientation", "gluQuadricTexture", "gluSphere", "gluCylinder",
-               "gluDisk", "gluPartialDisk"]
+               "gluDisk", "gluPartialDisk", "gluProject", "gluUnProject", "gluUnProject4", "gluPickMatrix"]
 
 
 def test_star_import_names_match_pyopengl():
@@ -41,7 +41,11 @@ def test_quadric_signatures_match_pyopengl(name):
     from OpenGL import GLU
 
     ours = [p for p in inspect.signature(getattr(SGLU, name)).parameters if not p.startswith("_")]
-    assert ours == list(getattr(GLU, name).argNames)
+    theirs = getattr(GLU, name)
+    if hasattr(theirs, "argNames"):
+        assert ours == list(theirs.argNames)
+    else:   # PyOpenGL's Python wrapper (gluProject & co): its signature without baseFunction
+        assert ours == list(inspect.signature(theirs.wrapperFunction).parameters)[1:]
 
 
 def test_quadric_callback_signature_matches_pyopengl():
@@ -55,7 +59,7 @@ def test_unimplemented_glu_commands_raise_naming_the_call():
     ours = _star("softgl.GLU")
     stubs = sorted(k for k, v in ours.items() if getattr(v, "softgl_unimplemented", False))
     assert {"gluNewTess", "gluTessVertex", "gluNewNurbsRenderer", "gluNurbsSurface",
-            "gluProject", "gluUnProject", "gluBuild2DMipmaps"} <= set(stubs)
+            "gluScaleImage", "gluBuild2DMipmaps"} <= set(stubs)
     assert not set(stubs) & set(IMPLEMENTED)
     with softgl.Context(4, 4):
         for name in stubs:
