@@ -133,3 +133,38 @@ def test_glinit_version_queries_follow_pyopengls_rule():
         version, got = run([answers])[0].value
         assert got == tuple(version >= (int(v[0]), int(v[1])) for v in VERSIONS), (run.__name__, version, got)
     assert softgl_run([answers])[0].value[0] == (2, 1)
+
+
+def _call_lists(form):
+    """Lists 1..6 each translate by 2^i along x: the modelview's x translation after
+    glCallLists tells which lists ran, how often."""
+    def step(GL):
+        base = GL.glGenLists(6)
+        for i in range(6):
+            GL.glNewList(base + i, GL.GL_COMPILE)
+            GL.glTranslatef(float(2 ** i), 0.0, 0.0)
+            GL.glEndList()
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        GL.glLoadIdentity()
+        GL.glListBase(base - 1)
+        form(GL)
+        return GL.glGetDoublev(GL.GL_MODELVIEW_MATRIX)[3][0], base
+    return step
+
+
+CALL_LISTS_FORMS = {
+    "python list": lambda GL: GL.glCallLists([1, 3, 3]),
+    "bytes": lambda GL: GL.glCallLists(b"\x02\x05"),
+    "numpy uint32": lambda GL: GL.glCallLists(np.array([6, 1], np.uint32)),
+    "C form unsigned byte": lambda GL: GL.glCallLists(2, GL.GL_UNSIGNED_BYTE, b"\x04\x04\x01"),
+    "C form int array": lambda GL: GL.glCallLists(3, GL.GL_INT, np.array([1, 2, 5], np.int32)),
+}
+
+
+@pytest.mark.parametrize("form", list(CALL_LISTS_FORMS))
+def test_glcalllists_forms_like_pyopengl(form):
+    require_mesa()
+    mesa = mesa_run([_call_lists(CALL_LISTS_FORMS[form])])[0]
+    ours = softgl_run([_call_lists(CALL_LISTS_FORMS[form])])[0]
+    assert ours.error == mesa.error == 0
+    assert ours.value[0] == mesa.value[0]
