@@ -27,15 +27,22 @@ def softgl_names() -> list[str]:
             and not getattr(getattr(GL, n), "softgl_unimplemented", False)]
 
 
+_PROBED: dict[tuple[str, ...], dict] = {}
+
+
 def run_probe(names: list[str]) -> dict:
-    """The probe's JSON for `names` (PyOpenGL with error checking on, in a subprocess)."""
+    """The probe's JSON for `names` (PyOpenGL with error checking on, in a subprocess; once
+    per test session for the same names)."""
     require_mesa()
+    if tuple(names) in _PROBED:
+        return _PROBED[tuple(names)]
     env = dict(os.environ, PYOPENGL_PLATFORM="osmesa")
     env["PYTHONPATH"] = os.pathsep.join([str(TESTS), env.get("PYTHONPATH", "")])
     proc = subprocess.run([sys.executable, "-m", "compat._pyopengl_probe"], cwd=TESTS, env=env,
                           input=json.dumps(names), capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr[-3000:]
-    return json.loads(proc.stdout)
+    _PROBED[tuple(names)] = json.loads(proc.stdout)
+    return _PROBED[tuple(names)]
 
 
 @pytest.fixture(scope="module")
