@@ -72,8 +72,6 @@ _GETTERS = {
     "GL_MAX_VIEWPORT_DIMS": lambda ctx: (D.MAX_VIEWPORT_DIMS, "int"),
     "GL_ALIASED_LINE_WIDTH_RANGE": lambda ctx: (D.ALIASED_WIDTH_RANGE, "float"),
     "GL_ALIASED_POINT_SIZE_RANGE": lambda ctx: (D.ALIASED_WIDTH_RANGE, "float"),
-    "GL_ALIASED_LINE_WIDTH_RANGE": lambda ctx: (D.ALIASED_WIDTH_RANGE, "float"),
-    "GL_ALIASED_POINT_SIZE_RANGE": lambda ctx: (D.ALIASED_WIDTH_RANGE, "float"),
     "GL_DEPTH_RANGE": lambda ctx: (ctx.state.raster.depth_range, "color"),
     "GL_MAX_LIGHTS": lambda ctx: (D.MAX_LIGHTS, "int"),
     "GL_SHADE_MODEL": lambda ctx: (_enum_of(SHADE_MODELS, ctx.state.raster.shade_model), "enum"),
