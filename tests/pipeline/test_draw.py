@@ -95,7 +95,7 @@ _COORDINATE = st.one_of(
     st.sampled_from([float("nan"), float("inf"), float("-inf")]),
     st.floats(1.9, 3.1),
 )
-_VERTEX = st.tuples(_COORDINATE, _COORDINATE, _COORDINATE)
+_VERTEX = st.tuples(_COORDINATE, _COORDINATE, _COORDINATE, st.one_of(st.just(1.0), st.sampled_from([0.0, -1.0]), _COORDINATE))
 
 
 def _robust_context(shading: str, perspective: bool):
@@ -118,6 +118,7 @@ def _robust_context(shading: str, perspective: bool):
     return ctx
 
 
+@pytest.mark.filterwarnings("error::RuntimeWarning")      # nor print numpy's overflow warnings
 @settings(max_examples=int(os.environ.get("SOFTGL_ROBUST_EXAMPLES", 150)), deadline=None,
           suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(mode=st.sampled_from(_PRIMITIVES), shading=st.sampled_from(_SHADING), perspective=st.booleans(),
@@ -129,14 +130,14 @@ def test_any_vertex_values_draw_without_raising(monkeypatch, mode, shading, pers
     with _robust_context(shading, perspective):
         if indexed:
             GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
-            GL.glVertexPointer(3, GL.GL_DOUBLE, 0, np.array(vertices, np.float64))
+            GL.glVertexPointer(4, GL.GL_DOUBLE, 0, np.array(vertices, np.float64))
             GL.glDrawElements(mode, len(vertices), GL.GL_UNSIGNED_INT, np.arange(len(vertices), dtype=np.uint32))
         else:
             for _ in range(2):       # twice: consecutive GL_TRIANGLES / GL_QUADS batches are queued
                 GL.glBegin(mode)
                 for v in vertices:
                     GL.glNormal3f(v[1], v[2], v[0])
-                    GL.glVertex3f(*v)
+                    GL.glVertex4f(*v)
                 GL.glEnd()
         GL.glFinish()
         if shading == "feedback":

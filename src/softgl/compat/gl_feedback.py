@@ -45,7 +45,8 @@ def _vertex_floats(kind: str, window_vertex, color) -> list[float]:
     x, y, z, w = window_vertex
     out = {"2d": [x, y], "3d": [x, y, z]}.get(kind)
     if out is None:
-        out = ([x, y, z] if kind != "4d_color_texture" else [x, y, z, 1.0 / w]) + list(color[:4])
+        # Section 5.3: window x, y, z and, for GL_4D_COLOR_TEXTURE, the clip w (as Mesa).
+        out = ([x, y, z] if kind != "4d_color_texture" else [x, y, z, w]) + list(color[:4])
         if kind.endswith("texture"):
             out += [0.0, 0.0, 0.0, 1.0]
     return out
@@ -76,7 +77,8 @@ def record_feedback(ctx, primitives) -> None:
 def _parse_feedback(values: list[float], kind: str) -> list:
     per_vertex = {"2d": 2, "3d": 3, "3d_color": 7, "3d_color_texture": 11, "4d_color_texture": 12}[kind]
     position = {"2d": 2, "3d": 3, "3d_color": 3, "3d_color_texture": 3, "4d_color_texture": 4}[kind]
-    arr = np.asarray(values, np.float32)
+    with np.errstate(over="ignore"):          # beyond GLfloat's range: inf, as C's float
+        arr = np.asarray(values, np.float32)
     out, i = [], 0
     while i < len(arr):
         token = int(arr[i])
@@ -126,7 +128,8 @@ def glRenderMode(ctx, mode):
     written = values[:fb.size]
     try:
         target = np.asarray(fb.buffer).reshape(-1)
-        target[:len(written)] = written
+        with np.errstate(over="ignore"):
+            target[:len(written)] = written
     except (ValueError, TypeError):
         pass
     fb.values = []
