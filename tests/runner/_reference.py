@@ -267,7 +267,8 @@ class Harness:
         GL.glFlush, GL.glFinish = self.glFlush, self.glFinish
 
 
-def main() -> int:
+def arguments() -> argparse.Namespace:
+    """The harnesses' command line: PROGRAM.py OUT.npz --frames N [--fps F --start T --events SPEC]."""
     p = argparse.ArgumentParser()
     p.add_argument("program")
     p.add_argument("out")
@@ -276,16 +277,27 @@ def main() -> int:
     p.add_argument("--start", type=float, default=0.0)
     p.add_argument("--events", default="")
     a = p.parse_args()
-    h = Harness(a.frames, a.fps, a.start, parse_events(a.events) if a.events else {})
-    h.install()
-    sys.argv = [a.program]
-    sys.path.insert(0, os.path.dirname(os.path.abspath(a.program)))
-    with patched_time(h.clock):
+    a.schedule = parse_events(a.events) if a.events else {}
+    return a
+
+
+def run_as_main(program: str, clock: VirtualClock) -> None:
+    """Run ``program`` as ``python PROGRAM.py`` would, ``time`` reading ``clock``; a zero exit is an end."""
+    sys.argv = [program]
+    sys.path.insert(0, os.path.dirname(os.path.abspath(program)))
+    with patched_time(clock):
         try:
-            runpy.run_path(a.program, run_name="__main__")
+            runpy.run_path(program, run_name="__main__")
         except SystemExit as exc:
             if exc.code not in (None, 0):
                 raise
+
+
+def main() -> int:
+    a = arguments()
+    h = Harness(a.frames, a.fps, a.start, a.schedule)
+    h.install()
+    run_as_main(a.program, h.clock)
     sys.stdout.flush()
     renderer = GL.glGetString(GL.GL_RENDERER) if h.windows else b""
     np.savez(a.out, frames=np.stack(h.images) if h.images else np.zeros((0, 1, 1, 3), np.uint8),

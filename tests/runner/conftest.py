@@ -16,6 +16,7 @@ from xserver import freeglut_display
 HERE = Path(__file__).resolve().parent
 PROGRAMS = HERE / "programs"
 REFERENCE = HERE / "_reference.py"
+FREEGLUT_LOOP = HERE / "_freeglut_loop.py"
 ROOT = HERE.parents[1]
 
 
@@ -27,9 +28,11 @@ def xvfb_display() -> Iterator[str]:
         yield display
 
 
-def reference_command(program: Path, out: Path, frames: int, fps: float, start: float, events: str) -> list[str]:
-    """argv of one reference-harness run."""
-    argv = [sys.executable, str(REFERENCE), str(program), str(out), "--frames", str(frames), "--fps", repr(fps),
+def reference_command(program: Path, out: Path, frames: int, fps: float, start: float, events: str,
+                      harness: Path = REFERENCE) -> list[str]:
+    """argv of one reference-harness run (``harness``: _reference.py, softgl's loop order replayed
+    on freeglut's windows, or _freeglut_loop.py, freeglut's own main loop)."""
+    argv = [sys.executable, str(harness), str(program), str(out), "--frames", str(frames), "--fps", repr(fps),
             "--start", repr(start)]
     if events:
         argv += ["--events", events]

@@ -1,6 +1,9 @@
 """``softgl run`` against the same programs on real PyOpenGL + freeglut + Mesa (llvmpipe,
 GLX under a private Xvfb), through the reference harness ``_reference.py`` that applies
-the same virtual clock and delivers the same events at the same frame boundaries.
+the same virtual clock and delivers the same events at the same frame boundaries, and --
+for the programs without timers or frame-1 events -- through ``_freeglut_loop.py``, which
+runs freeglut's own glutMainLoop and sends the events as X events right after frame N-1
+is presented (so which frame an event reaches is freeglut's doing, not a replica's).
 
 Per program: the same number of frames, the same stdout (every test program prints
 its callbacks, so both sides saw the same callback sequence with the same arguments
@@ -24,7 +27,7 @@ import softgl.GLU
 from conformance import compare
 from softgl.runner import RunOptions, parse_events, run_program
 
-from .conftest import PROGRAMS, ReferenceRun, reference_command, reference_env
+from .conftest import FREEGLUT_LOOP, PROGRAMS, ReferenceRun, reference_command, reference_env
 
 MAX_BAD_FRACTION = 0.005
 BAD_LEVEL = 2
@@ -40,6 +43,7 @@ class Case:
     start: float = 0.0
     expect_frames: int = 0  # how many frames the program presents before it stops (0: ``frames``)
     args: tuple[str, ...] = ()  # the program's argv[1:] on softgl
+    loop: bool = False  # also compared with freeglut's own main loop (see _freeglut_loop.py for which)
     reference: str = ""  # the case whose freeglut run is the reference (default: this one)
 
     @property
@@ -49,12 +53,12 @@ class Case:
 
 CASES = [
     Case("static_teapot", 3, expect_frames=1),                       # static: stops when nothing is pending
-    Case("idle_spin", 4, fps=20.0, start=1_700_000_000.0),            # idle + time.time()
+    Case("idle_spin", 4, fps=20.0, start=1_700_000_000.0, loop=True),  # idle + time.time()
     Case("timer_anim", 4),                                            # 40 ms timer, 33 ms frames
     Case("keyboard", 6, "2:key:s,3:special:UP,4:key:l,4:special:LEFT,5:key:esc", expect_frames=4),
     Case("mouse_drag", 5, "2:mouse:left:down:50:40,2:motion:60:45,3:motion:75:30,"
                           "4:mouse:left:up:75:30,4:motion:90:10", expect_frames=3),
-    Case("single_flush", 2, expect_frames=1),                        # GLUT_SINGLE + glFlush
+    Case("single_flush", 2, expect_frames=1),             # GLUT_SINGLE + glFlush
     Case("display_lists", 3),
     Case("glut_shapes", 1),
     Case("lights_materials", 3, fps=10.0),
@@ -63,10 +67,14 @@ CASES = [
                      "3:keyup:b,3:specialup:HOME", fps=25.0, start=50.0),
     Case("quadrics", 1),                                             # needs softgl.GLU.gluSphere
     # --frames wherever the swap happens
-    Case("endless_display", 3),                                      # display callback never returns
-    Case("own_loop", 3),                                             # own loop around glutMainLoopEvent
+    Case("endless_display", 3, loop=True),                           # display callback never returns
+    Case("own_loop", 3, loop=True),                                  # own loop around glutMainLoopEvent
     Case("own_loop", 3, args=("check",), reference="own_loop"),       # Apple's glutCheckLoop (freeglut has none)
-    Case("draw_once", 3, expect_frames=1),                           # one swap, no glutMainLoop
+    Case("draw_once", 3, expect_frames=1, loop=True),                # one swap, no glutMainLoop
+    # events in idle-driven programs reach the frame they reach on freeglut
+    Case("idle_special", 5, "2:special:UP,3:key:c,3:special:UP,4:special:DOWN", loop=True),
+    Case("arcball", 5, "2:mouse:left:down:40:32,2:motion:55:28,3:motion:60:40,4:mouse:left:up:60:40", loop=True),
+    Case("idle_draws", 5, "2:special:LEFT,3:special:RIGHT"),           # glutIdleFunc(display)
 ]
 
 
@@ -87,6 +95,11 @@ def references(xvfb_display: str, tmp_path_factory: pytest.TempPathFactory) -> I
                 argv = reference_command(PROGRAMS / f"{case.program}.py", out, case.frames, case.fps, case.start,
                                          case.events)
                 runs[case.name] = ReferenceRun(argv, env, out)
+            if _available(case) and case.loop:
+                out = tmp / f"{case.name}.loop.npz"
+                argv = reference_command(PROGRAMS / f"{case.program}.py", out, case.frames, case.fps, case.start,
+                                         case.events, harness=FREEGLUT_LOOP)
+                runs[f"{case.name}.loop"] = ReferenceRun(argv, env, out)
         yield runs
     finally:
         for run in runs.values():
@@ -106,11 +119,8 @@ def _softgl(case: Case, out: Path) -> tuple[list[np.ndarray], str]:
     return images, stdout.getvalue()
 
 
-@pytest.mark.parametrize("case", CASES, ids=[c.name for c in CASES])
-def test_frames_match_freeglut(case: Case, references: dict[str, ReferenceRun], tmp_path: Path) -> None:
-    if not _available(case):
-        pytest.skip("softgl.GLU has no gluSphere yet (GLU quadrics)")
-    real_frames, real_stdout, renderer = references[case.reference or case.name].result()
+def _assert_matches(case: Case, reference: ReferenceRun, tmp_path: Path) -> None:
+    real_frames, real_stdout, renderer = reference.result()
     assert "llvmpipe" in renderer or "softpipe" in renderer, renderer
     ours, our_stdout = _softgl(case, tmp_path)
     assert our_stdout == real_stdout
@@ -126,10 +136,31 @@ def test_frames_match_freeglut(case: Case, references: dict[str, ReferenceRun], 
                         f"{tuple(mine[r, c])} vs freeglut {tuple(real[r, c])}; images in {path.parent}")
 
 
+@pytest.mark.parametrize("case", CASES, ids=[c.name for c in CASES])
+def test_frames_match_freeglut(case: Case, references: dict[str, ReferenceRun], tmp_path: Path) -> None:
+    if not _available(case):
+        pytest.skip("softgl.GLU has no gluSphere yet (GLU quadrics)")
+    _assert_matches(case, references[case.reference or case.name], tmp_path)
+
+
+LOOP_CASES = [c for c in CASES if c.loop]
+
+
+@pytest.mark.parametrize("case", LOOP_CASES, ids=[c.name for c in LOOP_CASES])
+def test_frames_match_freeglut_main_loop(case: Case, references: dict[str, ReferenceRun], tmp_path: Path) -> None:
+    """The same run against freeglut's own glutMainLoop with the events as X events: each event
+    reaches the frame freeglut itself gives it (idle-, event-driven programs, an arcball
+    pressed and dragged in one frame, a display callback that never returns, its own loop)."""
+    if not _available(case):
+        pytest.skip("softgl.GLU has no gluSphere yet (GLU quadrics)")
+    _assert_matches(case, references[f"{case.name}.loop"], tmp_path)
+
+
 def test_animation_frames_differ(references: dict[str, ReferenceRun]) -> None:
     """The animated programs really animate on the reference side (so matching frame N
     means matching the clock, not a still image)."""
-    for name in ("idle_spin", "timer_anim", "display_lists", "lights_materials", "keyboard", "mouse_drag"):
+    for name in ("idle_spin", "timer_anim", "display_lists", "lights_materials", "keyboard", "mouse_drag",
+                 "endless_display", "own_loop"):
         frames = references[name].result()[0]
         assert all((frames[i] != frames[i + 1]).any() for i in range(len(frames) - 1)), name
 
