@@ -347,7 +347,8 @@ def test_every_client_group_restores_what_mesa_restores(bit):
 # index, the validity of a raster position that stays inside the view volume.
 def _is_limit(label: str) -> bool:
     return (label.startswith(("GL_MAX_", "GL_ALIASED_", "GL_SMOOTH_")) or label.endswith("_BITS")
-            or label in ("GL_RGBA_MODE", "GL_INDEX_MODE", "GL_DOUBLEBUFFER"))
+            or label in ("GL_RGBA_MODE", "GL_INDEX_MODE", "GL_DOUBLEBUFFER", "GL_AUX_BUFFERS", "GL_STEREO",
+                         "GL_SAMPLE_BUFFERS", "GL_SAMPLES"))
 
 
 _UNCHANGED = {

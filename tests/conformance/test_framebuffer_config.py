@@ -17,7 +17,8 @@ from .softgl_side import render_softgl, require_softgl, softgl_run
 CONFIGS = [dict(depth=d, stencil=s, alpha=a) for d, s, a in itertools.product((True, False), repeat=3)]
 IDS = ["-".join(k if v else "no_" + k for k, v in c.items()) for c in CONFIGS]
 BITS = ("GL_RED_BITS", "GL_GREEN_BITS", "GL_BLUE_BITS", "GL_ALPHA_BITS", "GL_DEPTH_BITS",
-        "GL_STENCIL_BITS", "GL_ACCUM_RED_BITS", "GL_DOUBLEBUFFER")
+        "GL_STENCIL_BITS", "GL_ACCUM_RED_BITS", "GL_DOUBLEBUFFER", "GL_ACCUM_ALPHA_BITS", "GL_INDEX_BITS",
+        "GL_AUX_BUFFERS", "GL_STEREO", "GL_SAMPLE_BUFFERS", "GL_SAMPLES", "GL_SUBPIXEL_BITS", "GL_RGBA_MODE")
 
 
 @pytest.fixture(autouse=True)

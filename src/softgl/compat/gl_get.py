@@ -104,7 +104,10 @@ _GETTERS = {
     "GL_DEPTH_BITS": lambda ctx: (ctx.framebuffer.depth_bits, "int"),
     "GL_STENCIL_BITS": lambda ctx: (ctx.framebuffer.stencil_bits, "int"),
     "GL_STENCIL_CLEAR_VALUE": lambda ctx: (ctx.state.raster.clear_stencil, "int"),
+    # The framebuffer has no accumulation, auxiliary, index, stereo or multisample buffers.
     **{f"GL_ACCUM_{c}_BITS": (lambda ctx: (0, "int")) for c in ("RED", "GREEN", "BLUE", "ALPHA")},
+    **{f"GL_{n}": (lambda ctx: (0, "int")) for n in ("AUX_BUFFERS", "INDEX_BITS", "SAMPLE_BUFFERS", "SAMPLES")},
+    "GL_STEREO": lambda ctx: (False, "bool"),
     "GL_SUBPIXEL_BITS": lambda ctx: (8, "int"),
     "GL_RGBA_MODE": lambda ctx: (True, "bool"),
     "GL_INDEX_MODE": lambda ctx: (False, "bool"),
