@@ -23,8 +23,9 @@ verified pixel for pixel against OSMesa in ``tests/kernels/test_lines.py``:
   endpoint's offset from the pixel centre).  Corners are snapped to 8 sub-pixel bits and the
   quad is scan-converted with four exact integer edge functions (left and y-down-bottom
   edges inclusive), so the shared endpoint of two segments of a strip is drawn once.
-* A wide line (GL 2.1 section 3.4.2) is the same quad, its minor-axis extent the integer
-  width instead of 1: llvmpipe rounds the width to the nearest integer, halves up (2.5 -> 3),
+* A wide line (GL 2.1 section 3.4.2) is the same quad (llvmpipe draws wide lines and points
+  itself; its draw module's wide-line and wide-point stages only take over above 10000
+  pixels), its minor-axis extent the integer width instead of 1: llvmpipe rounds the width to the nearest integer, halves up (2.5 -> 3),
   at least 1, and keeps the endpoint shifts of the 1-pixel line.
 * Attributes (and depth) are interpolated along the major axis only (llvmpipe's "preferred
   wide-lines formula": da/dx = (a1 - a2) / (x1 - x2), da/dy = 0 for x-major lines), from
