@@ -194,8 +194,8 @@ class Harness:
 
     def iterate(self) -> None:
         self.presented_now = False
-        events, self.events = self.events, []
-        for wid, kind, args in events:
+        while self.events:  # including those queued meanwhile (freeglut reads X events while XPending)
+            wid, kind, args = self.events.pop(0)
             self.call(self.windows[wid], kind, *args)
             if self.leave:
                 return

@@ -75,6 +75,9 @@ CASES = [
     Case("idle_special", 5, "2:special:UP,3:key:c,3:special:UP,4:special:DOWN", loop=True),
     Case("arcball", 5, "2:mouse:left:down:40:32,2:motion:55:28,3:motion:60:40,4:mouse:left:up:60:40", loop=True),
     Case("idle_draws", 5, "2:special:LEFT,3:special:RIGHT"),           # glutIdleFunc(display)
+    # input callbacks that draw: the next frame's events, queued meanwhile, come in the same pass
+    Case("draw_in_callbacks", 9, "2:key:n,3:key:n,4:key:p,6:mouse:left:down:10:10,6:motion:40:10,7:motion:24:10",
+         loop=True),
 ]
 
 

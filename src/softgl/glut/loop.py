@@ -120,9 +120,11 @@ def _iterate() -> bool:
     s = _state
     s.presented_this_iteration = False
     worked = False
-    # input events
-    events, s.events = s.events, []
-    for wid, kind, args, modifiers in events:
+    # input events, until none is left: an event queued while one is being handled (a callback
+    # that presents a frame, after which the next frame's scripted events are queued) is handled
+    # in this pass too, as freeglut's fgPlatformProcessSingleEvent reads X events while XPending
+    while s.events:
+        wid, kind, args, modifiers = s.events.pop(0)
         win = s.windows.get(wid)
         if win is not None:
             if kind == "_resize":

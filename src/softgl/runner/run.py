@@ -8,8 +8,10 @@ stand-ins of :mod:`softgl.runner.shim` installed, the virtual clock of
 * events numbered N are queued (``softgl.GLUT._queue_event``) as soon as frame N-1
   has been presented -- right after the glutSwapBuffers/glFlush/glFinish that
   presented it returns -- so the GLUT loop delivers them at the start of its next
-  iteration, before the reshape/timers/display/idle work that draws frame N
-  (frame-1 events are queued when glutMainLoop starts);
+  iteration, before the reshape/timers/display/idle work that draws frame N, or,
+  when an input callback presented frame N-1, in the same pass over the input (as
+  freeglut reads the X events sent meanwhile; frame-1 events are queued when
+  glutMainLoop starts);
 * the clock's frame count k is bumped at the same point, so the display callback
   of frame N reads ``start + (N-1)/fps``; GLUT's own timer clock advances one
   frame period (``SOFTGL_FRAME_MS = 1000/fps``) per presented frame.
