@@ -240,7 +240,9 @@ def glutMainLoop() -> None:
     """Run the main loop (see softgl.GLUT's docstring): on screen when a display is
     available, until glutLeaveMainLoop/SystemExit/a window close; headless otherwise,
     until SOFTGL_FRAMES frames have been presented, glutLeaveMainLoop/SystemExit, or
-    nothing is pending."""
+    nothing is pending.  A callback that goes on presenting frames after the last one
+    without returning (a display callback that never returns) is stopped there by
+    :class:`FrameLimit`, a SystemExit(0) that leaves glutMainLoop too."""
     _require_init("glutMainLoop")
     if not _state.windows:
         _fatal("ERROR:  glutMainLoop called with no windows created.")
