@@ -227,3 +227,40 @@ def test_queued_batch_leaves_the_next_call_its_own_error(monkeypatch):
         with pytest.raises(GL.GLError) as info:
             GL.glEnable(0x1234)
         assert info.value.err == GL.GL_INVALID_ENUM
+
+
+def _random_cubes(GL, GLU=None):
+    """Cubes as glutSolidCube draws them (freeglut and softgl: the six faces as 12 triangles, one
+    glDrawElements(GL_TRIANGLES, 36)) placed at random around the eye, many of them crossing
+    the near plane or two side planes at once."""
+    rng = np.random.default_rng(7)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)     # (initial contents are undefined)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glFrustum(-1, 1, -1, 1, 1, 10)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    faces = np.array([[[1, 1, 1], [1, -1, 1], [1, -1, -1], [1, 1, -1]],
+                      [[-1, 1, 1], [-1, 1, -1], [-1, -1, -1], [-1, -1, 1]]], np.float32)
+    corners = np.ascontiguousarray(np.concatenate([faces, faces[:, :, [1, 2, 0]], faces[:, :, [2, 0, 1]]]).reshape(24, 3))
+    colours = np.ascontiguousarray(rng.uniform(0.3, 1.0, (24, 3)).astype(np.float32))
+    indices = (np.arange(6)[:, None] * 4 + np.array([0, 1, 2, 0, 2, 3])).astype(np.uint32).ravel()
+    GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+    GL.glEnableClientState(GL.GL_COLOR_ARRAY)
+    GL.glColorPointer(3, GL.GL_FLOAT, 0, colours)
+    GL.glVertexPointer(3, GL.GL_FLOAT, 0, corners)
+    for _ in range(800):
+        GL.glLoadIdentity()
+        GL.glTranslatef(*rng.uniform([-8, -8, -12], [8, 8, 2]))
+        GL.glRotatef(rng.uniform(0, 360), *rng.uniform(-1, 1, 3))
+        size = rng.uniform(0.05, 1.5)
+        GL.glScalef(size, size, size)
+        GL.glDrawElements(GL.GL_TRIANGLES, 36, GL.GL_UNSIGNED_INT, indices)
+
+
+def test_random_cubes_across_clip_planes_draw_like_mesa():
+    from tests.conformance.compare import assert_images_match
+    from tests.conformance.mesa import render_mesa, require_mesa
+    from tests.conformance.softgl_side import render_softgl
+
+    require_mesa()
+    assert_images_match(render_softgl(_random_cubes, 64, 48), render_mesa(_random_cubes, 64, 48), "random_cubes")
