@@ -168,3 +168,35 @@ def test_glcalllists_forms_like_pyopengl(form):
     ours = softgl_run([_call_lists(CALL_LISTS_FORMS[form])])[0]
     assert ours.error == mesa.error == 0
     assert ours.value[0] == mesa.value[0]
+
+
+def _pointer_of(setup, pname):
+    """Whether glGetPointerv gives the address of the array the setup handed to GL (0: none)."""
+    def step(GL):
+        array = setup(GL)
+        value = GL.glGetPointerv(getattr(GL, pname))
+        expected = array.ctypes.data if array is not None else 0
+        return type(value).__name__, int(value) == expected
+    return step
+
+
+POINTERS = {
+    "vertex array": (lambda GL: (a := np.arange(6, dtype=np.float32).reshape(2, 3), GL.glVertexPointerf(a))[0],
+                     "GL_VERTEX_ARRAY_POINTER"),
+    "colour array": (lambda GL: (a := np.arange(8, dtype=np.uint8), GL.glColorPointer(4, GL.GL_UNSIGNED_BYTE, 0, a))[0],
+                     "GL_COLOR_ARRAY_POINTER"),
+    "normal array": (lambda GL: (a := np.ones((2, 3)), GL.glNormalPointerd(a))[0], "GL_NORMAL_ARRAY_POINTER"),
+    "unset texture coordinates": (lambda GL: None, "GL_TEXTURE_COORD_ARRAY_POINTER"),
+    "unset edge flags": (lambda GL: None, "GL_EDGE_FLAG_ARRAY_POINTER"),
+    "feedback buffer": (lambda GL: GL.glFeedbackBuffer(6, GL.GL_2D), "GL_FEEDBACK_BUFFER_POINTER"),
+}
+
+
+@pytest.mark.parametrize("case", list(POINTERS))
+def test_glgetpointerv_like_pyopengl(case):
+    require_mesa()
+    setup, pname = POINTERS[case]
+    mesa = mesa_run([_pointer_of(setup, pname)])[0]
+    ours = softgl_run([_pointer_of(setup, pname)])[0]
+    assert ours.error == mesa.error == 0
+    assert mesa.value[1] and ours.value == mesa.value

@@ -6,6 +6,8 @@ they skip the generic command wrapper: they only append tuples; glEnd turns them
 """
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 
 from ..pipeline.lighting import material_arrays
@@ -307,6 +309,9 @@ class PointerSource:
         dtype, _ = GL_TYPES[gl_type]
         if isinstance(data, (bytes, bytearray, memoryview)):
             data = np.frombuffer(data, dtype=dtype)
+        elif isinstance(data, (list, tuple)):
+            # PyOpenGL converts a Python sequence once, when the pointer is set.
+            data = np.array(data, dtype=dtype)
         self.data = data
         self.dtype = dtype
         self.size = size
@@ -404,6 +409,34 @@ for _kind, _types in (("Vertex", ("GL_FLOAT", "GL_DOUBLE", "GL_INT", "GL_SHORT",
         _f = _typed_pointer(_kind, _t)
         _generated[_f.__name__] = _f
 globals().update(_generated)
+
+
+_POINTERS = {int(C["GL_VERTEX_ARRAY_POINTER"]): "vertex", int(C["GL_NORMAL_ARRAY_POINTER"]): "normal",
+             int(C["GL_COLOR_ARRAY_POINTER"]): "color", int(C["GL_TEXTURE_COORD_ARRAY_POINTER"]): "texture_coord",
+             # softgl has no arrays of these: their pointers stay NULL.
+             int(C["GL_EDGE_FLAG_ARRAY_POINTER"]): None, int(C["GL_INDEX_ARRAY_POINTER"]): None,
+             int(C["GL_SECONDARY_COLOR_ARRAY_POINTER"]): None, int(C["GL_FOG_COORD_ARRAY_POINTER"]): None,
+             int(C["GL_SELECTION_BUFFER_POINTER"]): None, int(C["GL_FEEDBACK_BUFFER_POINTER"]): "feedback"}
+
+
+@command(error_result=None)
+def glGetPointerv(ctx, pname, params=None):
+    """glGetPointerv(pname, params=None): GL 2.1 section 6.1.11. As PyOpenGL's OpenGL.GL.glGetPointerv: the
+    address (numpy.uint64) of the array a gl*Pointer or glFeedbackBuffer call was given, 0 for
+    none."""
+    name = lookup(_POINTERS, pname, "bad pointer name")
+    if name == "feedback":
+        data = ctx.state.feedback.buffer
+    else:
+        source = getattr(ctx.state.client, name).data if name is not None else None
+        data = source.data if source is not None else None
+    if data is None:
+        return np.uint64(0)
+    if isinstance(data, np.ndarray):
+        return np.uint64(data.ctypes.data)
+    if isinstance(data, ctypes.Array):
+        return np.uint64(ctypes.addressof(data))
+    return np.uint64(np.frombuffer(data, np.uint8).ctypes.data)   # bytes-like
 
 
 @command(inside_begin_end=True)
@@ -575,6 +608,6 @@ for _suffix in ("d", "f", "i", "s"):
 globals().update(_generated)
 
 
-__all__ = ["glEdgeFlag", "glEdgeFlagv", "glBegin", "glEnd", "glVertexPointer", "glNormalPointer", "glColorPointer", "glTexCoordPointer",
+__all__ = ["glEdgeFlag", "glEdgeFlagv", "glBegin", "glEnd", "glGetPointerv", "glVertexPointer", "glNormalPointer", "glColorPointer", "glTexCoordPointer",
            "glEnableClientState", "glDisableClientState", "glDrawArrays", "glDrawElements",
            "glArrayElement", *sorted(_generated)]
