@@ -75,6 +75,20 @@ def test_extension_functions_are_the_core_null_functions(tmp_path: Path) -> None
     assert r == {"same": True, "probe": False, "available": False}
 
 
+def test_extension_queries(tmp_path: Path) -> None:
+    from OpenGL import extensions as real
+
+    assert all(callable(getattr(real, name)) for name in submodules.EXTENSIONS_MODULE)  # PyOpenGL's names
+    r = _run(tmp_path, "from OpenGL.extensions import alternate, hasGLExtension\n"
+                       "from OpenGL.GL import glBegin, glGenBuffers\n"
+                       "from OpenGL.GL.ARB.vertex_buffer_object import glGenBuffersARB\n"
+                       "gen = alternate('glGenBuffers', glGenBuffers, glGenBuffersARB)\n"
+                       "begin = alternate(glGenBuffers, glBegin)\n"
+                       "RESULT.update(has=hasGLExtension('GL_ARB_vertex_buffer_object'), gen=gen is glGenBuffers, "
+                       "usable=bool(gen), begin=begin is glBegin)\n")
+    assert r == {"has": False, "gen": True, "usable": False, "begin": True}
+
+
 @pytest.mark.parametrize("statement,line", [
     ("from OpenGL.GL import shaders", "OpenGL.GL.shaders is not implemented by softgl (GLSL shaders: "
                                       "compileShader, compileProgram)"),
@@ -91,6 +105,12 @@ def test_unimplemented_module_is_one_line_naming_it_and_the_program_line(tmp_pat
     assert main(["run", "--headless", "--out", str(tmp_path / "f"), str(program)]) == 1
     assert capsys.readouterr().err.splitlines() == [f'  File "{program}", line 2, in <module>', f"    {statement}",
                                                     f"softgl run: error: {line}"]
+
+
+def test_a_name_a_module_lacks_is_pythons_cannot_import_name(tmp_path) -> None:
+    r = _run(tmp_path, "try:\n    from OpenGL.GL import glNoSuchFunction\nexcept ImportError as exc:\n"
+                       "    RESULT['error'] = str(exc)\n")
+    assert r["error"].startswith("cannot import name 'glNoSuchFunction' from 'OpenGL.GL'")
 
 
 def test_unimplemented_module_is_an_import_error_programs_can_catch(tmp_path) -> None:

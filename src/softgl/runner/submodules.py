@@ -13,6 +13,8 @@
   availability test -- returns False, and the extension's names resolve to their core
   equivalents (``GL_ARRAY_BUFFER_ARB`` -> ``GL_ARRAY_BUFFER``, ``glGenBuffersARB`` ->
   ``glGenBuffers``, a null function where softgl lacks it);
+* ``OpenGL.extensions``: ``hasGLExtension`` is False, ``alternate`` picks the first function
+  softgl implements;
 * everything else raises :class:`UnimplementedModule`, an ImportError whose message is
   one line naming the module and what it is for (``from OpenGL.GL import shaders`` gets
   that line, not Python's "cannot import name ... (unknown location)").
@@ -58,6 +60,24 @@ NOT_IMPLEMENTED: dict[str, str] = {
 }
 """Modules softgl does not implement -> what they are for (the ImportError names both)."""
 
+def _has_extension(specifier: Any) -> bool:
+    """PyOpenGL's OpenGL.extensions.hasGLExtension: softgl implements no extension."""
+    return False
+
+
+def _alternate(name: Any, *functions: Any) -> Any:
+    """PyOpenGL's OpenGL.extensions.alternate: the first of ``functions`` softgl implements, else
+    the first one (false, and calling it says it is not implemented)."""
+    if not isinstance(name, (str, bytes)):
+        functions = (name, *functions)
+    return next((f for f in functions if f), functions[0])
+
+
+EXTENSIONS_MODULE = {"hasExtension": _has_extension, "hasGLExtension": _has_extension,
+                     "hasGLUExtension": _has_extension, "alternate": _alternate}
+"""``OpenGL.extensions``' helpers programs use to probe for extensions."""
+
+_NAME = re.compile(r"^(?:gl[A-Z0-9]|glu[A-Z]|glut[A-Z]|GL_|GLU_|GLUT_|GL[a-z])")
 _EXTENSION = re.compile(r"^OpenGL\.(?:raw\.)?GL\.([A-Z][A-Z0-9]*)(?:\.([A-Za-z0-9_]+))?$")
 
 
@@ -127,7 +147,13 @@ def resolve(fullname: str, provided: dict[str, types.ModuleType]) -> types.Modul
         return _view(fullname, provided[target])
     if fullname in PACKAGES:
         return _module(fullname, {}, f"softgl: the {fullname} package", package=True)
+    if fullname == "OpenGL.extensions":
+        return _module(fullname, dict(EXTENSIONS_MODULE), "softgl: extension queries (no extension is available)")
     head, _, last = fullname.rpartition(".")
+    if _NAME.match(last) and head not in ("OpenGL.GL.VERSION", "OpenGL.raw.GL.VERSION"):
+        # ``from OpenGL.GL import glNoSuchName``: a name the module lacks, not a module; Python
+        # then says "cannot import name", as it does for PyOpenGL
+        raise ModuleNotFoundError(f"No module named {fullname!r}", name=fullname)
     if head in ("OpenGL.GL.VERSION", "OpenGL.raw.GL.VERSION"):
         if last in GL_VERSIONS:
             return _view(fullname, provided["OpenGL.GL"])
