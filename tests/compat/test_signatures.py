@@ -53,6 +53,7 @@ def test_every_command_has_a_one_line_docstring_citing_the_spec():
     for name in softgl_names():
         doc = inspect.getdoc(getattr(GL, name)) or ""
         first = doc.splitlines()[0] if doc else ""
-        if "section" not in first or not first.startswith(name.rstrip("_")[:4]):
+        # An alias (glRotate = glRotated) shows the command it is.
+        if "section" not in first or not first.startswith(getattr(GL, name).__name__ + "("):
             missing.append(f"{name}: {first!r}")
     assert not missing, "\n".join(missing)
