@@ -149,6 +149,19 @@ def invalid_operation(why: str = "") -> Signal:
     return Signal(errors.INVALID_OPERATION, why)
 
 
+def require_memory(n_bytes: int, what: str) -> None:
+    """GL_OUT_OF_MEMORY (section 2.5) for a result larger than the machine's memory, before
+    anything is allocated (numpy allocates lazily: the failure would come later, or as a kill)."""
+    import os
+
+    try:
+        physical = os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (AttributeError, ValueError, OSError):
+        physical = 1 << 34
+    if n_bytes > physical:
+        raise Signal(errors.OUT_OF_MEMORY, f"{what} needs {n_bytes / 2 ** 30:.1f} GiB")
+
+
 def lookup(table: dict, value, why: str = ""):
     """table[value] or an INVALID_ENUM signal (also for values that are not integers)."""
     try:

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .core import command, invalid_operation, invalid_value, lookup
+from .core import command, invalid_operation, invalid_value, lookup, require_memory
 from .enums import CONSTANTS as C
 from .enums import table
 
@@ -35,6 +35,8 @@ def glFeedbackBuffer(ctx, size, type, buffer=None):
     kind = lookup(FEEDBACK_TYPES, type, "bad feedback type")
     if ctx.state.render_mode == "feedback":
         raise invalid_operation("already in feedback mode")
+    if buffer is None:
+        require_memory(size * 4, "glFeedbackBuffer")
     fb = ctx.state.feedback
     fb.size, fb.kind, fb.values, fb.overflow = size, kind, [], False
     fb.buffer = np.zeros(size, np.float32) if buffer is None else buffer

@@ -249,6 +249,8 @@ def _read_pixels(ctx, x, y, width, height, format, type):
         raise invalid_value("negative size")
     channels = lookup(_READ_FORMATS, format, "bad pixel format")
     dtype = lookup(_READ_TYPES, type, "bad pixel type")
+    # The float64 components are the largest array made on the way.
+    core.require_memory(width * height * channels * 8, "glReadPixels")
     fb = ctx.framebuffer
     if (int(format) == C["GL_DEPTH_COMPONENT"] and not fb.depth_bits) or \
             (int(format) == C["GL_STENCIL_INDEX"] and not fb.stencil_bits):
