@@ -61,7 +61,8 @@ def test_a_kernel_no_scene_compiles_is_reported(tmp_path, monkeypatch):
 
     monkeypatch.setattr(numba.config, "CACHE_DIR", str(tmp_path / "cache"))
     (tmp_path / "never_called.py").write_text(
-        "import numba\n\n@numba.njit(cache=True)\ndef kernel(x):\n    return x\n")
+        "import numba\n\n@numba.njit(cache=True)\ndef kernel(x):\n    return x\n\n"
+        "@numba.njit\ndef uncached(x):\n    return x\n")
     monkeypatch.syspath_prepend(str(tmp_path))
     module = importlib.import_module("never_called")
     assert warmup.uncached([("never_called.kernel", module.kernel)]) == [
@@ -69,4 +70,7 @@ def test_a_kernel_no_scene_compiles_is_reported(tmp_path, monkeypatch):
         "no warm-up scene compiles it"]
     module.kernel(1)
     assert warmup.uncached([("never_called.kernel", module.kernel)]) == []
+    module.uncached(1)
+    assert warmup.uncached([("never_called.uncached", module.uncached)]) == [
+        "never_called.uncached is compiled anew in every process: numba.njit without cache=True"]
     sys.modules.pop("never_called", None)

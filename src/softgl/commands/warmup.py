@@ -164,7 +164,10 @@ def uncached(dispatchers: list[tuple[str, Any]]) -> list[str]:
     for name, disp in dispatchers:
         if _inlined(disp):
             continue
-        if not disp._cache._cache_file._load_index():  # numba's index file: {key: data file}
+        cache_file = getattr(disp._cache, "_cache_file", None)  # numba's NullCache has none
+        if cache_file is None:
+            problems.append(f"{name} is compiled anew in every process: numba.njit without cache=True")
+        elif not cache_file._load_index():  # numba's index file: {key: data file}
             problems.append(f"{name} is not in numba's cache ({disp.stats.cache_path}): "
                             "no warm-up scene compiles it")
     return problems
