@@ -3,8 +3,9 @@
 SPEC is a comma-separated list of ``FRAME:KIND:...`` items, e.g.
 ``2:key:f,3:special:UP,4:mouse:left:down:120:80,4:mouse:left:up:120:80,5:motion:130:90``.
 An event numbered N is delivered right before frame N is drawn, i.e. in the first
-main-loop iteration after frame N-1 was presented (frame-1 events: in the first
-iteration).  Coordinates are window pixels with the origin at the top-left, as
+main-loop iteration after frame N-1 was presented, or in the same pass over the input
+when an input callback presented frame N-1 (as freeglut handles X events sent then;
+frame-1 events: in the first iteration).  Coordinates are window pixels with the origin at the top-left, as
 GLUT callbacks receive them.
 
 Kinds (x, y default to 0, 0 where optional):
