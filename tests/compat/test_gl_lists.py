@@ -205,3 +205,17 @@ def test_commands_section_5_4_executes_at_once_match_mesa():
         if b.value is not None:
             assert np.array_equal(np.asarray(a.value, dtype=float), np.asarray(b.value, dtype=float)), \
                 (i, a.value, b.value)
+
+
+@pytest.mark.filterwarnings("error::RuntimeWarning")       # (casting NaN warned)
+def test_call_lists_float_names_match_mesa():
+    # GL_FLOAT names are truncated (2.75 calls list 2); NaN and infinite ones call nothing.
+    require_mesa()
+    names = np.array([2.75, np.nan, np.inf, -np.inf, 1.0], np.float32)
+    steps = [*_translating_list(1, 0, 0)(1), *_translating_list(0, 1, 0)(2),
+             lambda GL: GL.glCallLists(len(names), GL.GL_FLOAT, names.tobytes()),
+             lambda GL: GL.glGetFloatv(GL.GL_MODELVIEW_MATRIX)]
+    ours, mesa = softgl_run(steps), mesa_run(steps)
+    assert [r.error for r in ours] == [r.error for r in mesa] == [0] * len(steps)
+    np.testing.assert_array_equal(np.asarray(ours[-1].value).ravel()[12:15], [1, 1, 0])
+    np.testing.assert_array_equal(np.asarray(ours[-1].value), np.asarray(mesa[-1].value))

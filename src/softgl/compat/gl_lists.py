@@ -172,6 +172,9 @@ def glCallLists(ctx, *args):
         else:
             names = np.asarray(lists, dtype=dtype).ravel()[:int(n)]
     base = ctx.state.list_base
+    if names.dtype.kind == "f":
+        # GL_FLOAT names are truncated to integers; a NaN or infinite one names no list.
+        names = np.trunc(names[np.isfinite(names)])
     for name in names.astype(np.int64).tolist():
         execute_list(ctx, base + name)
 
