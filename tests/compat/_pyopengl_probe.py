@@ -86,13 +86,13 @@ def base_args(name: str, fn):
     if name in MANUAL:
         args = tuple(getattr(GL, a) if isinstance(a, str) else a for a in MANUAL[name])
         if isinstance(fn, wrapper.Wrapper):
-            return args, list(fn.pyConverterNames)
+            return args, list(getattr(fn, "pyConverterNames", None) or fn.wrappedOperation.argNames)
         if getattr(fn, "argtypes", None) is not None:
             return args, list(getattr(fn, "argNames", ()))
         return args, _signature_names(fn)
     if isinstance(fn, wrapper.Wrapper):
         op = fn.wrappedOperation
-        names = list(fn.pyConverterNames)
+        names = list(getattr(fn, "pyConverterNames", None) or op.argNames)
         required = [n for n, conv in zip(names, getattr(fn, "pyConverters", [None] * len(names)))
                     if not getattr(conv, "optional", False)]
         args = []

@@ -71,7 +71,7 @@ NOT_COMPILED = frozenset({
     "glGenLists", "glDeleteLists", "glIsList", "glNewList", "glEndList", "glFeedbackBuffer",
     "glSelectBuffer", "glRenderMode", "glReadPixels", "glFinish", "glFlush", "glIsEnabled",
     "glGetError", "glGetString", "glGetFloatv", "glGetDoublev", "glGetIntegerv", "glGetBooleanv",
-    "glGetLightfv", "glGetLightiv", "glGetMaterialfv", "glGetMaterialiv", "glGetPointerv", "glVertexPointer",
+    "glGetLightfv", "glGetLightiv", "glGetMaterialfv", "glGetMaterialiv", "glGetPointerv", "glInterleavedArrays", "glVertexPointer",
     "glNormalPointer", "glColorPointer", "glTexCoordPointer", "glEnableClientState",
     "glDisableClientState", "glPixelStorei", "glPixelStoref", "glPushClientAttrib", "glPopClientAttrib",
     # These read the client arrays when compiled, so they record their vertices themselves.

@@ -411,6 +411,56 @@ for _kind, _types in (("Vertex", ("GL_FLOAT", "GL_DOUBLE", "GL_INT", "GL_SHORT",
 globals().update(_generated)
 
 
+# GL 2.1 table 2.5: (texture coordinates, colour size, colour type, normal, vertex size) of
+# each glInterleavedArrays format; the offsets and stride follow from them (table 2.6).
+_INTERLEAVED = {int(C["GL_" + name]): layout for name, layout in {
+    "V2F": (0, 0, None, False, 2), "V3F": (0, 0, None, False, 3),
+    "C4UB_V2F": (0, 4, "GL_UNSIGNED_BYTE", False, 2), "C4UB_V3F": (0, 4, "GL_UNSIGNED_BYTE", False, 3),
+    "C3F_V3F": (0, 3, "GL_FLOAT", False, 3), "N3F_V3F": (0, 0, None, True, 3),
+    "C4F_N3F_V3F": (0, 4, "GL_FLOAT", True, 3), "T2F_V3F": (2, 0, None, False, 3),
+    "T4F_V4F": (4, 0, None, False, 4), "T2F_C4UB_V3F": (2, 4, "GL_UNSIGNED_BYTE", False, 3),
+    "T2F_C3F_V3F": (2, 3, "GL_FLOAT", False, 3), "T2F_N3F_V3F": (2, 0, None, True, 3),
+    "T2F_C4F_N3F_V3F": (2, 4, "GL_FLOAT", True, 3), "T4F_C4F_N3F_V4F": (4, 4, "GL_FLOAT", True, 4),
+}.items()}
+_FLOAT = 4   # sizeof(GLfloat)
+
+
+def _bytes_from(pointer, offset: int):
+    """The application's memory from byte `offset` on (a view: GL reads it at draw time)."""
+    if isinstance(pointer, (list, tuple)):
+        pointer = np.array(pointer, np.float32)   # PyOpenGL converts a sequence to GLfloats
+    if isinstance(pointer, np.ndarray):
+        return memoryview(np.ascontiguousarray(pointer).reshape(-1).view(np.uint8))[offset:]
+    return memoryview(pointer).cast("B")[offset:]
+
+
+@command(inside_begin_end=True)
+def glInterleavedArrays(ctx, format, stride, pointer):
+    """glInterleavedArrays(format, stride, pointer): GL 2.1 section 2.8, tables 2.5 and 2.6.
+    Returns pointer, as PyOpenGL."""
+    st, sc, color_type, normal, sv = lookup(_INTERLEAVED, format, "bad interleaved format")
+    if int(stride) < 0:
+        raise invalid_value("negative stride")
+    color_bytes = sc * _FLOAT if color_type == "GL_FLOAT" else (4 if sc else 0)
+    pc = st * _FLOAT
+    pn = pc + color_bytes
+    pv = pn + (3 * _FLOAT if normal else 0)
+    stride = int(stride) or pv + sv * _FLOAT
+    client = ctx.state.client
+    for name in ("edge_flag", "index", "secondary_color", "fog_coord"):
+        getattr(client, name).enabled = False
+    for name, size, gl_type, offset, wanted in (
+            ("texture_coord", st, "GL_FLOAT", 0, st > 0), ("color", sc, color_type, pc, sc > 0),
+            ("normal", 3, "GL_FLOAT", pn, normal), ("vertex", sv, "GL_FLOAT", pv, True)):
+        array = getattr(client, name)
+        array.enabled = wanted
+        if wanted:
+            array.size = size
+            array.data = PointerSource(_bytes_from(pointer, offset), int(C[gl_type]), size, stride,
+                                       normalized=name in ("color", "normal"))
+    return pointer
+
+
 _POINTERS = {int(C["GL_VERTEX_ARRAY_POINTER"]): "vertex", int(C["GL_NORMAL_ARRAY_POINTER"]): "normal",
              int(C["GL_COLOR_ARRAY_POINTER"]): "color", int(C["GL_TEXTURE_COORD_ARRAY_POINTER"]): "texture_coord",
              # softgl has no arrays of these: their pointers stay NULL.
@@ -608,6 +658,6 @@ for _suffix in ("d", "f", "i", "s"):
 globals().update(_generated)
 
 
-__all__ = ["glEdgeFlag", "glEdgeFlagv", "glBegin", "glEnd", "glGetPointerv", "glVertexPointer", "glNormalPointer", "glColorPointer", "glTexCoordPointer",
+__all__ = ["glEdgeFlag", "glEdgeFlagv", "glBegin", "glEnd", "glGetPointerv", "glInterleavedArrays", "glVertexPointer", "glNormalPointer", "glColorPointer", "glTexCoordPointer",
            "glEnableClientState", "glDisableClientState", "glDrawArrays", "glDrawElements",
            "glArrayElement", *sorted(_generated)]
