@@ -200,3 +200,26 @@ def test_glgetpointerv_like_pyopengl(case):
     ours = softgl_run([_pointer_of(setup, pname)])[0]
     assert ours.error == mesa.error == 0
     assert mesa.value[1] and ours.value == mesa.value
+
+
+def _lit_with_convenience_forms(GL, GLU):
+    """The issue's lighting program: glMaterial / glLight / glColor in PyOpenGL's short forms."""
+    from tests.conformance.scenes import camera, draw_sphere
+
+    camera(GL, GLU, 80, 60)
+    GL.glEnable(GL.GL_LIGHTING)
+    GL.glEnable(GL.GL_LIGHT0)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glLight(GL.GL_LIGHT0, GL.GL_POSITION, (1.0, 2.0, 3.0, 0.0))
+    GL.glLight(GL.GL_LIGHT0, GL.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
+    GL.glMaterial(GL.GL_FRONT, GL.GL_AMBIENT, (0.1, 0.05, 0.05, 1.0))
+    GL.glMaterial(GL.GL_FRONT, GL.GL_DIFFUSE, [0.8, 0.3, 0.2, 1.0])
+    GL.glMaterial(GL.GL_FRONT, GL.GL_SPECULAR, np.array([0.6, 0.6, 0.6, 1.0]))
+    GL.glMaterial(GL.GL_FRONT, GL.GL_SHININESS, 24.0)
+    draw_sphere(GL, 1.1, 18, 12)
+
+
+def test_lighting_program_with_glmaterial_renders_like_mesa():
+    require_mesa()
+    assert_images_match(render_softgl(_lit_with_convenience_forms, 80, 60),
+                        render_mesa(_lit_with_convenience_forms, 80, 60), "glmaterial_program")
