@@ -538,14 +538,9 @@ def _array_batch(ctx, mode: str, first: int, count: int, elements: np.ndarray | 
         return np.broadcast_to(np.asarray(current, np.float64), (count, width)), False
 
     normals, _ = attribute(client.normal, state.current_normal, 3, view=in_place)
-    colors, from_array = attribute(client.color, state.current_color, 4)
-    if from_array and count:
-        # After the draw the current colour is the last one read, as in Mesa; colour material
-        # follows it.
-        last = elements[-1] if elements is not None and len(elements) else count - 1
-        state.current_color = tuple(colors[last].tolist())
-        if state.color_material.enabled:
-            update_color_material(ctx)
+    # Section 2.8 leaves the current colour indeterminate after a draw from a colour array;
+    # Mesa leaves it (and the colour-material-tracked material) as it was, and so does softgl.
+    colors, _ = attribute(client.color, state.current_color, 4)
     return VertexBatch(mode, positions, normals, colors, elements=elements)
 
 
