@@ -13,7 +13,7 @@ PYOPENGL4 := $(VENV)/pyopengl-4.0.0
 # What the lock holds: softgl's dependencies with every extra the tests and tools use.
 LOCK_EXTRAS := test
 
-.PHONY: demo test bench lock system-deps clean
+.PHONY: demo test bench fuzz lock system-deps clean
 
 $(VENV)/.installed: pyproject.toml $(LOCK)
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -38,6 +38,11 @@ test: $(VENV)/.test-installed system-deps
 
 bench: $(VENV)/.test-installed system-deps
 	$(PY) benchmarks/run.py
+
+# N new random GL call sequences against Mesa (make test runs a fixed 200).
+N ?= 10000
+fuzz: $(VENV)/.test-installed system-deps
+	SOFTGL_FUZZ_EXAMPLES=$(N) SOFTGL_FUZZ_RANDOM=1 $(PY) -m pytest -q -p no:cacheprovider tests/conformance/test_fuzz.py
 
 # Resolve the newest releases that pyproject.toml allows into a scratch venv and pin them all.
 lock:
