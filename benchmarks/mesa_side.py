@@ -8,6 +8,7 @@ worker over stdin/stdout, one JSON object per line::
     {"op": "info"}                      -> {"ok": true, "renderer": ..., "version": ...}
     {"op": "prepare", "case": {...}}    -> {"ok": true} | {"ok": false, "error": "..."}
     {"op": "frames", "n": 1}            -> {"ok": true, "times": [seconds, ...]}
+    {"op": "image"}                     -> {"ok": true, "image": (h, w, 4) nested lists}
     {"op": "quit"}
 
 Times are measured inside the worker (time.perf_counter around one frame), so the pipe
@@ -81,12 +82,13 @@ class MesaEngine:
     def __init__(self) -> None:
         self.context: MesaContext | None = None
         self.prepared = None
+        self.glut = None
 
     def prepare(self, case_json: dict[str, Any]) -> None:
         from OpenGL import GL, GLU
 
         from benchmarks import phong_shader
-        from benchmarks.scenes import Case, prepare
+        from benchmarks.scenes import GLUT_SCENES, Case, prepare
 
         if self.context is not None:
             self.context.destroy()
@@ -97,7 +99,21 @@ class MesaEngine:
         def enable_phong() -> None:
             phong_shader.use_for_current_state(GL)
 
-        self.prepared = prepare(case, GL, GLU, enable_phong)
+        glut = self._glut() if case.mesh in GLUT_SCENES else None
+        self.prepared = prepare(case, GL, GLU, enable_phong, glut)
+
+    def _glut(self):
+        """freeglut, initialised once: its glutSolid* refuse to draw before glutInit, which
+        opens the X display the parent started (the shapes themselves go to the current
+        OSMesa context, through the gl* entry points libOSMesa exports)."""
+        if self.glut is None:
+            if not os.environ.get("DISPLAY"):
+                raise RuntimeError("freeglut needs an X display (Xvfb is not installed or did not start)")
+            from OpenGL import GLUT
+
+            GLUT.glutInit(["bench"])
+            self.glut = GLUT
+        return self.glut
 
     def frames(self, n: int) -> list[float]:
         import time
@@ -132,6 +148,8 @@ def serve(stdin=sys.stdin, stdout=sys.stdout) -> None:
             elif op == "prepare":
                 engine.prepare(req["case"])
                 reply = {"ok": True}
+            elif op == "image":
+                reply = {"ok": True, "image": engine.image().tolist()}
             elif op == "frames":
                 reply = {"ok": True, "times": engine.frames(int(req.get("n", 1)))}
             else:
@@ -148,6 +166,11 @@ class MesaWorker:
 
     def __init__(self, threads: int | None = None, python: str = sys.executable):
         env = dict(os.environ, PYOPENGL_PLATFORM="osmesa")
+        self.xvfb = _start_xvfb()
+        if self.xvfb is not None:
+            env["DISPLAY"] = self.xvfb[1]
+        else:
+            env.pop("DISPLAY", None)
         env.pop("LP_NUM_THREADS", None)
         if threads is not None:
             env["LP_NUM_THREADS"] = str(threads)
@@ -190,12 +213,36 @@ class MesaWorker:
                 self.proc.wait(timeout=10)
             except subprocess.TimeoutExpired:
                 self.proc.kill()
+        # After the worker is gone: freeglut ends its process when its X server goes away.
+        if self.xvfb is not None:
+            from xserver import stop_xvfb
+
+            stop_xvfb(self.xvfb[0])
+            self.xvfb = None
 
     def __enter__(self) -> "MesaWorker":
         return self
 
     def __exit__(self, *exc: Any) -> None:
         self.close()
+
+
+def _start_xvfb():
+    """(Xvfb process, DISPLAY) of a private X server for freeglut's glutInit (tests/xserver.py),
+    or None without Xvfb: the GLUT scenes then read n/a on Mesa."""
+    import shutil
+
+    if shutil.which("Xvfb") is None:
+        return None
+    tests = str(REPO / "tests")
+    if tests not in sys.path:
+        sys.path.insert(0, tests)
+    from xserver import start_xvfb
+
+    try:
+        return start_xvfb()
+    except RuntimeError:
+        return None
 
 
 if __name__ == "__main__":

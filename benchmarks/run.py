@@ -43,6 +43,10 @@ LATEST = REPO / "benchmarks" / "latest.md"
 TEAPOT_6K = Case(11)
 TEAPOT_57K = Case(31)
 MILLION = Case(500, 1920, 1080, mesh="sphere")
+# The small-draw cases of issue 11 (what classroom programs draw): many GLUT solids a frame.
+SPHERES = Case(100, mesh="glut_spheres")
+CUBES = Case(400, mesh="glut_cubes")
+EIGHT_LIGHTS = Case(250, mesh="glut_8_lights")
 
 
 @dataclass
@@ -285,9 +289,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         # The smoke test: every code path, on scenes small enough to take seconds.
         small = dict(width=64, height=48)
         t6, t57, big = Case(3, **small), Case(4, **small), Case(8, 96, 54, mesh="sphere")
+        small_draws = (Case(4, mesh="glut_spheres", **small), Case(8, mesh="glut_cubes", **small),
+                       Case(12, mesh="glut_8_lights", **small))
         tri_counts, resolutions = (3, 4), ((32, 24), (64, 48))
     else:
         t6, t57, big = TEAPOT_6K, TEAPOT_57K, MILLION
+        small_draws = (SPHERES, CUBES, EIGHT_LIGHTS)
         tri_counts, resolutions = (6, 11, 21, 31), ((320, 240), (640, 480), (1280, 960), (1920, 1440))
 
     from benchmarks.softgl_side import SoftglEngine
@@ -315,6 +322,9 @@ def main(argv: Sequence[str] | None = None) -> int:
 
         both = lambda r: (None if r.ratio("softgl", "mesa") is None else  # noqa: E731
                           r.ratio("softgl", "mesa") <= 1.0 and (r.ratio("softgl", "mesa-1t") or 0) <= 1.0)
+        log("small draws:")
+        for c in small_draws:
+            row(c.label(), c, "<= 1.0x llvmpipe", le("mesa", 1.0))
         log("main cases:")
         for name, c in (("teapot 6k", t6), ("teapot 57k", t57)):
             row(f"{name}, glDrawElements, Gouraud", c, "<= 1.0x llvmpipe (both)", both)

@@ -39,7 +39,11 @@ class Case:
     (GL_PHONG_SOFTGL on softgl, the GLSL 1.20 shader of :mod:`phong_shader` on Mesa).
     ``readback``: end the frame with glReadPixels(GL_RGBA, GL_UNSIGNED_BYTE).
     ``mesh``: "teapot" (the tutorial's, n = ``subdivisions``) or "sphere" (:func:`sphere`
-    with ``subdivisions`` stacks and twice as many slices: 4 n^2 triangles).
+    with ``subdivisions`` stacks and twice as many slices: 4 n^2 triangles), or one of the
+    small-draw scenes drawn by the engine's own GLUT (:data:`GLUT_SCENES`): "glut_spheres"
+    (``subdivisions`` lit glutSolidSphere(0.4, 16, 16), each under its own glPushMatrix /
+    glTranslatef), "glut_cubes" (``subdivisions`` glutSolidCube(0.6)) or "glut_8_lights" (one
+    glutSolidSphere(3, n, n), n = ``subdivisions``, lit by 8 lights).
     """
 
     subdivisions: int = 11
@@ -60,11 +64,15 @@ class Case:
     @property
     def triangles(self) -> int:
         """Triangles drawn per frame, degenerate ones included."""
+        if self.mesh in GLUT_SCENES:
+            return GLUT_SCENES[self.mesh].triangles(self.subdivisions)
         if self.mesh == "sphere":
             return 4 * self.subdivisions ** 2
         return 64 * (self.subdivisions - 1) ** 2
 
     def label(self) -> str:
+        if self.mesh in GLUT_SCENES:
+            return f"{GLUT_SCENES[self.mesh].label(self.subdivisions)}, {self.width}x{self.height}"
         what = (f"teapot {self.triangles:,} tris" if self.mesh == "teapot"
                 else f"sphere {self.triangles:,} tris")
         return f"{what}, {self.width}x{self.height}, {self.mode}, {self.shading}" + (
@@ -133,7 +141,9 @@ def sphere(stacks: int, radius: float = SPHERE_RADIUS) -> Mesh:
 
 
 def build_mesh(case: Case) -> Mesh:
-    """The mesh a case draws."""
+    """The mesh a case draws (none for the GLUT scenes: GLUT builds theirs)."""
+    if case.mesh in GLUT_SCENES:
+        return Mesh(np.zeros((0, 3), np.float32), np.zeros((0, 3), np.float32), np.zeros(0, np.uint32))
     if case.mesh == "sphere":
         return sphere(case.subdivisions)
     return teapot(case.subdivisions)
@@ -160,6 +170,11 @@ def setup_tutorial(gl: ModuleType, glu: ModuleType, width: int, height: int) -> 
     gl.glEnable(gl.GL_LIGHT1)
     gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, (0.0, 0.0, 1.0, 1.0))
     gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_AMBIENT, (0.0, 0.0, 1.0, 1.0))
+    _smooth_lit_perspective(gl, glu, width, height)
+
+
+def _smooth_lit_perspective(gl: ModuleType, glu: ModuleType, width: int, height: int) -> None:
+    # Smooth shading, lighting on, the tutorial's 45 degree perspective over the whole window.
     gl.glShadeModel(gl.GL_SMOOTH)
     gl.glViewport(0, 0, width, height)
     gl.glMatrixMode(gl.GL_PROJECTION)
@@ -216,10 +231,15 @@ class Prepared:
 
 
 def prepare(case: Case, gl: ModuleType, glu: ModuleType,
-            enable_phong: Callable[[], None] | None = None) -> Prepared:
+            enable_phong: Callable[[], None] | None = None, glut: ModuleType | None = None) -> Prepared:
     """Build the mesh, issue the one-time state on the *current* context, and return the
     frame function. ``enable_phong`` switches per-pixel lighting on for this engine
-    (it may raise: the caller reports the case as not available)."""
+    (it may raise: the caller reports the case as not available); ``glut``, the engine's
+    GLUT module, draws the small-draw scenes."""
+    if case.mesh in GLUT_SCENES:
+        if glut is None:
+            raise NotImplementedError("no GLUT on this engine")
+        return GLUT_SCENES[case.mesh].prepare(case, gl, glu, glut)
     mesh = build_mesh(case)
     setup_tutorial(gl, glu, case.width, case.height)
     if case.shading == "phong":
@@ -243,3 +263,111 @@ def prepare(case: Case, gl: ModuleType, glu: ModuleType,
             gl.glReadPixels(0, 0, w, h, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
 
     return Prepared(case, mesh, frame)
+
+
+# --------------------------------------------------------------------------- small draws
+
+def setup_spot(gl: ModuleType, glu: ModuleType, width: int, height: int) -> None:
+    """The small-draw scenes' one-time state: the tutorial's camera and projection, depth
+    test, smooth shading, a white spot light at the eye with specular, and a shiny material."""
+    gl.glClearColor(0.1, 0.1, 0.1, 0.0)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    _smooth_lit_perspective(gl, glu, width, height)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_AMBIENT, (0.1, 0.1, 0.1, 1.0))
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, (1.0, 1.0, 0.9, 1.0))
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
+    gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, 35.0)
+    gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_EXPONENT, 8.0)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT, (0.2, 0.1, 0.1, 1.0))
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.8, 0.3, 0.2, 1.0))
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (0.9, 0.9, 0.9, 1.0))
+    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 40.0)
+
+
+def _spot_prologue(gl: ModuleType, glu: ModuleType) -> None:
+    # Clear, camera at (0, 0, 12) looking at the origin, the spot light at the eye pointing in.
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glLoadIdentity()
+    glu.gluLookAt(0.0, 0.0, 12.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.0, 0.0, 12.0, 1.0))
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPOT_DIRECTION, (0.0, 0.0, -1.0))
+
+
+def grid_offsets(count: int, spacing: float) -> list[tuple[float, float, float]]:
+    """``count`` positions on a square grid about the origin (rows of ceil(sqrt(count))),
+    every other one pushed back in z so the objects also overlap in depth."""
+    side = max(1, int(np.ceil(np.sqrt(count))))
+    half = (side - 1) / 2.0
+    return [((i % side - half) * spacing, (i // side - half) * spacing, -0.5 * (i % 2))
+            for i in range(count)]
+
+
+@dataclass(frozen=True)
+class GlutScene:
+    """A small-draw scene: many GLUT solids, each a handful of glDrawElements."""
+
+    label: Callable[[int], str]
+    triangles: Callable[[int], int]
+    prepare: Callable[[Case, ModuleType, ModuleType, ModuleType], Prepared]
+
+
+def _finish(gl: ModuleType, case: Case) -> None:
+    gl.glFinish()
+    if case.readback:
+        gl.glReadPixels(0, 0, case.width, case.height, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+
+
+def _prepare_grid(draw: Callable[[ModuleType], None], spacing: float):
+    def prepare_grid(case: Case, gl: ModuleType, glu: ModuleType, glut: ModuleType) -> Prepared:
+        setup_spot(gl, glu, case.width, case.height)
+        offsets = grid_offsets(case.subdivisions, spacing)
+
+        def frame() -> None:
+            _spot_prologue(gl, glu)
+            for x, y, z in offsets:
+                gl.glPushMatrix()
+                gl.glTranslatef(x, y, z)
+                draw(glut)
+                gl.glPopMatrix()
+            _finish(gl, case)
+
+        return Prepared(case, build_mesh(case), frame)
+    return prepare_grid
+
+
+#: The 8 lights' (position, diffuse) of "glut_8_lights": a ring of coloured point lights.
+EIGHT_LIGHTS = [((6.0 * np.cos(k * np.pi / 4), 6.0 * np.sin(k * np.pi / 4), 4.0, 1.0),
+                 (0.3 + 0.1 * (k % 3), 0.25 + 0.1 * (k % 2), 0.2 + 0.08 * (k % 4), 1.0)) for k in range(8)]
+
+
+def _prepare_8_lights(case: Case, gl: ModuleType, glu: ModuleType, glut: ModuleType) -> Prepared:
+    setup_spot(gl, glu, case.width, case.height)
+    for k in range(1, 8):
+        gl.glEnable(gl.GL_LIGHT0 + k)
+    n = case.subdivisions
+
+    def frame() -> None:
+        _spot_prologue(gl, glu)
+        for k, (position, diffuse) in enumerate(EIGHT_LIGHTS[1:], start=1):
+            gl.glLightfv(gl.GL_LIGHT0 + k, gl.GL_DIFFUSE, tuple(float(v) for v in diffuse))
+            gl.glLightfv(gl.GL_LIGHT0 + k, gl.GL_SPECULAR, (0.5, 0.5, 0.5, 1.0))
+            gl.glLightfv(gl.GL_LIGHT0 + k, gl.GL_POSITION, tuple(float(v) for v in position))
+        glut.glutSolidSphere(3.0, n, n)
+        _finish(gl, case)
+
+    return Prepared(case, build_mesh(case), frame)
+
+
+GLUT_SCENES: dict[str, GlutScene] = {
+    # freeglut's sphere: 2 slices (stacks - 1) triangles (a fan at each pole, strips between)
+    "glut_spheres": GlutScene(lambda k: f"{k} lit glutSolidSphere(0.4, 16, 16), spot + specular",
+                              lambda k: k * 2 * 16 * 15,
+                              _prepare_grid(lambda glut: glut.glutSolidSphere(0.4, 16, 16), 1.0)),
+    "glut_cubes": GlutScene(lambda k: f"{k} lit glutSolidCube(0.6), spot + specular",
+                            lambda k: k * 12,
+                            _prepare_grid(lambda glut: glut.glutSolidCube(0.6), 0.5)),
+    "glut_8_lights": GlutScene(lambda n: f"8 lights on glutSolidSphere(3, {n}, {n})",
+                               lambda n: 2 * n * (n - 1),
+                               _prepare_8_lights),
+}

@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 import softgl
-from softgl import GL, GLU
+from softgl import GL, GLU, GLUT
 
 from .scenes import Case, Prepared, prepare
 
@@ -37,7 +37,7 @@ class SoftglEngine:
         case = Case.from_json(case_json)
         self.context = softgl.Context(case.width, case.height)
         try:
-            self.prepared = prepare(case, GL, GLU, enable_phong)
+            self.prepared = prepare(case, GL, GLU, enable_phong, GLUT)
         except Exception as exc:
             self.prepared = None
             return f"{type(exc).__name__}: {exc}"

@@ -171,3 +171,28 @@ def test_pyinstrument_profile_names_the_pipeline(tmp_path):
     text = pyinstrument_tree(scenes.Case(3, 64, 48), 40, out)
     assert out.read_text() == text
     assert "draw_triangles" in text and "raster_indexed" in text
+
+
+@pytest.mark.parametrize("case", [scenes.Case(6, 96, 72, mesh="glut_spheres"),
+                                  scenes.Case(12, 96, 72, mesh="glut_cubes"),
+                                  scenes.Case(10, 96, 72, mesh="glut_8_lights")], ids=lambda c: c.mesh)
+def test_small_draw_scenes_are_the_same_frame_on_both_engines(case):
+    """The small-draw cases draw through each engine's own GLUT (softgl.GLUT and freeglut on
+    Mesa): the frames they time must be the same picture, and a lit one."""
+    _need_mesa()
+    from xserver import require_xvfb_and_freeglut
+
+    require_xvfb_and_freeglut()
+    from benchmarks.mesa_side import MesaWorker
+    from benchmarks.softgl_side import SoftglEngine
+
+    sg = SoftglEngine()
+    assert sg.prepare(case.to_json()) is None
+    sg.frames(1)
+    ours = sg.image()
+    with MesaWorker() as worker:
+        assert worker.prepare(case.to_json()) is None
+        worker.frames(1)
+        theirs = np.array(worker.call(op="image")["image"], np.uint8)
+    assert (theirs[..., :3].max(axis=-1) > 60).sum() > 100          # lit objects in view
+    assert np.abs(ours[..., :3].astype(int) - theirs[..., :3]).max() <= 1
