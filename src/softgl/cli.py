@@ -100,6 +100,7 @@ def run_headless(program: Path, frames: int = 1) -> list[Path]:
     presented; returns the frame PNGs written (in a fresh temporary directory that
     the caller owns)."""
     from softgl import GLUT
+    from softgl.glut import loop
     from softgl.runner.run import temporary_environ
 
     out_dir = Path(tempfile.mkdtemp(prefix="softgl-frames-"))
@@ -115,10 +116,10 @@ def run_headless(program: Path, frames: int = 1) -> list[Path]:
             except SystemExit as exc:
                 if exc.code not in (None, 0):
                     raise RuntimeError(f"{program.name} exited with status {exc.code}") from None
+        return loop._last_frames()  # the frames written, in order
     finally:
         sys.argv = saved_argv
         GLUT._reset()
-    return sorted(out_dir.glob("frame_*.png"))
 
 
 def _save_as(frame: Path, out: Path) -> None:

@@ -259,3 +259,149 @@ def test_frames_limit_stops_a_display_callback_that_never_returns(tmp_path, caps
     assert capsys.readouterr().out.splitlines() == ["swapped t=0.0000", "swapped t=0.0333", "swapped t=0.0667",
                                                     f"wrote 3 frame(s) to {tmp_path}/"]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["frame_0001.png", "frame_0002.png", "frame_0003.png"]
+
+
+ALTERNATING = '''
+import sys
+from OpenGL.GL import *
+from OpenGL.GLUT import *
+n = 0
+def display():
+    global n
+    n += 1
+    glClearColor(n % 2, 0, 0, 1)  # red, black, red ...: no two consecutive frames alike
+    glClear(GL_COLOR_BUFFER_BIT)
+    glutSwapBuffers()
+glutInit(sys.argv)
+glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB)
+glutInitWindowSize(2, 2)
+glutCreateWindow(b"alternating")
+glutDisplayFunc(display)
+glutIdleFunc(glutPostRedisplay)
+glutMainLoop()
+'''
+
+
+def test_more_than_9999_frames_are_all_written_and_named_in_order(tmp_path, capsys) -> None:
+    program = tmp_path / "alternating.py"
+    program.write_text(ALTERNATING)
+    out = tmp_path / "f"
+    assert main(["run", "--frames", "10003", "--out", str(out), str(program)]) == 0
+    assert capsys.readouterr().out.splitlines()[-1] == f"wrote 10003 frame(s) to {out}/"
+    names = sorted(p.name for p in out.iterdir())
+    assert len(names) == 10003 and names[0] == "frame_0001.png" and names[-1] == "frame_9999.png"
+    assert {"frame_10000.png", "frame_10003.png"} <= set(names)
+    # frame N is red when N is odd: frame 10000 black, 10003 red
+    assert tuple(_png(out / "frame_10000.png")[0, 0]) == (0, 0, 0)
+    assert tuple(_png(out / "frame_10003.png")[0, 0]) == (255, 0, 0)
+
+
+def test_gif_of_more_than_9999_frames_holds_them_all(tmp_path, capsys) -> None:
+    program = tmp_path / "alternating.py"
+    program.write_text(ALTERNATING)
+    out = tmp_path / "a.gif"
+    assert main(["run", "--frames", "10003", "--out", str(out), str(program)]) == 0
+    assert capsys.readouterr().out.splitlines()[-1] == f"wrote {out} (10003 frames at 30 fps)"
+    with Image.open(out) as gif:
+        assert gif.n_frames == 10003
+        gif.seek(10002)
+        assert gif.convert("RGB").getpixel((0, 0)) == (255, 0, 0)  # frame 10003, odd: red
+
+
+def test_out_dir_deletes_only_earlier_frames(tmp_path) -> None:
+    for name in ("frame_0002.png", "frame_12345.png"):
+        (tmp_path / name).write_bytes(b"stale")
+    for name in ("notes.txt", "frame_01.png", "frame_0001.jpg"):
+        (tmp_path / name).write_text("mine")
+    assert main(["run", "--out", str(tmp_path), str(PROGRAMS / "static_teapot.py")]) == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["frame_0001.jpg", "frame_0001.png", "frame_01.png",
+                                                          "notes.txt"]
+
+
+def test_out_with_an_image_suffix_is_a_one_line_error(tmp_path, capsys) -> None:
+    with pytest.raises(SystemExit) as info:
+        main(["run", "--out", str(tmp_path / "x.png"), str(PROGRAMS / "static_teapot.py")])
+    assert info.value.code == 2
+    assert capsys.readouterr().err.splitlines()[-1] == (
+        f"softgl run: error: argument --out: {str(tmp_path / 'x.png')!r} names an image file; give a directory "
+        f"(for DIR/frame_0001.png ...) or FILE.gif / FILE.mp4")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_animation_to_an_unwritable_place_is_one_line(tmp_path, capfd) -> None:
+    # /proc takes no new files, whoever runs the test
+    rc = main(["run", "--out", "/proc/softgl-test.gif", str(PROGRAMS / "static_teapot.py")])
+    assert rc == 1
+    err = capfd.readouterr().err.splitlines()
+    assert err == ["softgl run: error: cannot write /proc/softgl-test.gif: No such file or directory"]
+
+
+GL_ERROR = '''
+import sys
+from OpenGL.GL import *
+from OpenGL.GLUT import *
+def display():
+    glClear(GL_COLOR_BUFFER_BIT)
+    glMaterialf(GL_FRONT, GL_SHININESS, 500.0)
+    glutSwapBuffers()
+glutInit(sys.argv)
+glutCreateWindow(b"gl error")
+glutDisplayFunc(display)
+glutMainLoop()
+'''
+
+
+def test_gl_error_is_one_line_naming_the_error_the_call_and_the_line(tmp_path, capsys) -> None:
+    program = tmp_path / "glerror.py"
+    program.write_text(GL_ERROR)
+    assert main(["run", "--out", str(tmp_path / "f"), str(program)]) == 1
+    err = capsys.readouterr().err.splitlines()
+    # section 2.14.2: a shininess outside [0, 128] is GL_INVALID_VALUE
+    assert len(err) == 1 and err[0].startswith("softgl run: error: GLError GL_INVALID_VALUE (")
+    assert err[0].endswith(" from glMaterialf at glerror.py:7 (glMaterialf(GL_FRONT, GL_SHININESS, 500.0))")
+
+
+CALLBACK_EXIT = '''
+import sys
+from OpenGL.GL import *
+from OpenGL.GLUT import *
+def display():
+    glClear(GL_COLOR_BUFFER_BIT)
+    glutSwapBuffers()
+    sys.exit(3)
+glutInit(sys.argv)
+glutCreateWindow(b"exits")
+glutDisplayFunc(display)
+glutMainLoop()
+print("after the loop")
+'''
+
+
+def test_exit_status_from_a_glut_callback_is_passed_on(tmp_path, capsys) -> None:
+    program = tmp_path / "exits.py"
+    program.write_text(CALLBACK_EXIT)
+    assert main(["run", "--out", str(tmp_path / "f"), str(program)]) == 3
+    captured = capsys.readouterr()
+    assert captured.err.splitlines() == ["softgl run: error: exits.py exited with status 3"]
+    assert "after the loop" not in captured.out  # freeglut's exit(3) ends the process there
+
+
+@pytest.mark.parametrize("source", [
+    "import sys\nfrom OpenGL.GLUT import *\nglutInit(sys.argv)\nwhile True:\n    pass\n",
+    (PROGRAMS / "endless_display.py").read_text().replace("glutSwapBuffers()", "glFlush()").replace(
+        "print(\"swapped t=%.4f\" % t)", "pass"),
+])
+def test_timeout_stops_the_run_with_one_line(tmp_path, capsys, source) -> None:
+    program = tmp_path / "forever.py"
+    program.write_text(source)
+    assert main(["run", "--timeout", "0.5", "--out", str(tmp_path / "f"), str(program)]) == 124
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and err[0].startswith("softgl run: error: forever.py ran longer than --timeout 0.5 s")
+
+
+@pytest.mark.parametrize("out", ["f", "a.gif", "a.mp4"])
+def test_no_frame_is_the_same_status_whatever_the_output(tmp_path, capsys, out) -> None:
+    assert main(["run", "--out", str(tmp_path / out), str(PROGRAMS / "no_swap.py")]) == 1
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and err[0].startswith("softgl run: error: no_swap.py presented no frame: ")
+    assert not (tmp_path / out).is_file()

@@ -15,7 +15,7 @@ from pathlib import Path
 
 from softgl.cli import Handler, command
 from softgl.runner import EventSpecError, ProgramError, RunOptions, parse_events, run_program
-from softgl.runner.run import ANIMATION_SUFFIXES, display_available
+from softgl.runner.run import ANIMATION_SUFFIXES, IMAGE_SUFFIXES, TIMEOUT_STATUS, display_available
 
 MAX_FRAMES = 100_000
 DEFAULT_FPS = 30.0
@@ -51,6 +51,16 @@ def _start(text: str) -> float:
     return t
 
 
+def _timeout(text: str) -> float:
+    try:
+        t = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"invalid timeout {text!r} (seconds, e.g. 30)") from None
+    if not (math.isfinite(t) and t > 0):
+        raise argparse.ArgumentTypeError(f"timeout {text} must be a finite number of seconds > 0")
+    return t
+
+
 def _events(text: str):
     try:
         return parse_events(text)
@@ -69,7 +79,8 @@ def _run_args(p: argparse.ArgumentParser) -> Handler:
     p.add_argument("--frames", type=_frames, default=None, metavar="N",
                    help="stop after N presented frames (default: 1, or the last --events frame)")
     p.add_argument("--out", default=None, metavar="DIR|FILE.gif|FILE.mp4",
-                   help="where frames go: DIR/frame_0001.png ... (default: frames/) or an animation file")
+                   help="where frames go: DIR/frame_0001.png ... (default: frames/; the frame_NNNN.png "
+                        "files already in DIR are deleted first, other files are kept) or an animation file")
     p.add_argument("--fps", type=_fps, default=None, metavar="F",
                    help="virtual clock: each presented frame advances time by 1/F s (default: 30)")
     p.add_argument("--start", type=_start, default=None, metavar="T",
@@ -77,6 +88,9 @@ def _run_args(p: argparse.ArgumentParser) -> Handler:
     p.add_argument("--events", type=_events, default={}, metavar="SPEC",
                    help="input before numbered frames, e.g. 2:key:f,3:special:UP,"
                         "4:mouse:left:down:120:80,5:motion:130:90 (also keyup, specialup, passive)")
+    p.add_argument("--timeout", type=_timeout, default=None, metavar="SECONDS",
+                   help=f"stop a run that takes longer than SECONDS of wall-clock time (exit status "
+                        f"{TIMEOUT_STATUS})")
     p.add_argument("--lenient", action="store_true",
                    help="skip calls softgl does not implement (one warning each) instead of stopping")
     return _run
@@ -99,6 +113,9 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
                 require_extras(out)
             except MissingExtraError as exc:
                 parser.error(f"argument --out: {exc}")
+        elif out.suffix.lower() in IMAGE_SUFFIXES:
+            parser.error(f"argument --out: {str(out)!r} names an image file; give a directory (for "
+                         f"DIR/frame_0001.png ...) or FILE.gif / FILE.mp4")
         elif out.exists() and not out.is_dir():
             parser.error(f"argument --out: {str(out)!r} is a file; give a directory or FILE.gif / FILE.mp4")
     explicit_file_options = (args.out is not None or args.frames is not None or bool(args.events)
@@ -106,7 +123,8 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     # a window only when asked for nothing that needs files or the virtual clock
     headless = args.headless or explicit_file_options or not display_available()
     opts = RunOptions(program=program, args=list(args.program_args), headless=headless, frames=args.frames,
-                      out=out, fps=args.fps or DEFAULT_FPS, start=args.start or 0.0, events=args.events, lenient=args.lenient)
+                      out=out, fps=args.fps or DEFAULT_FPS, start=args.start or 0.0, events=args.events, lenient=args.lenient,
+                      timeout=args.timeout)
     try:
         result = run_program(opts)
     except ProgramError as exc:

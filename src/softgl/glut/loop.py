@@ -334,8 +334,10 @@ def _run(single: bool) -> None:
                     s.clock.advance_to(next_due)
     except FrameLimit:
         raise
-    except SystemExit:
-        pass  # a callback's sys.exit() ends the headless run cleanly
+    except SystemExit as exc:
+        if exc.code not in (None, 0):
+            raise  # sys.exit(3) in a callback: the process's status is 3, as freeglut's exit(3)
+        # sys.exit() / sys.exit(0) ends the headless run cleanly: glutMainLoop returns
     finally:
         s.in_loop = False
         s.leave = False
@@ -402,8 +404,9 @@ def _run_windowed(single: bool) -> None:
                 if s.timers:
                     wait_s = min(wait_s, max(0.0, (s.timers[0][0] - s.clock.now()) / 1000.0))
                 time.sleep(wait_s)
-    except SystemExit:
-        pass  # as headless: a callback's sys.exit() ends glutMainLoop
+    except SystemExit as exc:
+        if exc.code not in (None, 0):
+            raise  # as headless: a non-zero status is the program's
 
 
 def _last_frames() -> list[Path]:

@@ -24,14 +24,17 @@ from __future__ import annotations
 
 import contextlib
 import os
+import re
 import runpy
 import shutil
+import signal
 import sys
+import threading
 import tempfile
 import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable, Iterator, Optional, TextIO
+from typing import Any, Callable, Iterator, Optional, TextIO
 
 import softgl
 
@@ -39,8 +42,15 @@ from . import shim
 from .clock import VirtualClock, patched_time
 from .events import Event
 from .submodules import UnimplementedModule
+from . import toolkits
 
 ANIMATION_SUFFIXES = (".gif", ".mp4")
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".ppm", ".tif", ".tiff", ".webp")
+"""--out names ending so are refused: softgl run writes a directory of frames or an animation."""
+TIMEOUT_STATUS = 124
+"""Exit status of a run stopped by --timeout (as coreutils' ``timeout``)."""
+FRAME_NAME = re.compile(r"frame_[0-9]{4,}\.png")
+"""The names GLUT gives presented frames (frame_0001.png ... frame_9999.png, frame_10000.png ...)."""
 _SOFTGL_DIR = Path(softgl.__file__).resolve().parent
 
 
@@ -77,6 +87,7 @@ class RunOptions:
     start: float = 0.0
     events: dict[int, list[Event]] = field(default_factory=dict)
     lenient: bool = False
+    timeout: Optional[float] = None
 
 
 @dataclass
@@ -184,15 +195,60 @@ def _program_error(exc: BaseException) -> ProgramError:
     name = shim.unimplemented_name(exc)
     if name is not None:
         return UnimplementedCall(name, _program_line(exc))
-    if isinstance(exc, UnimplementedModule):
+    if isinstance(exc, (UnimplementedModule, toolkits.ToolkitError)):
         return ProgramError(str(exc), _program_line(exc))
     from softgl.glut.state import GLUTError
 
     if isinstance(exc, GLUTError):  # freeglut's fgError: its message, then exit(1)
         return ProgramError(str(exc))
+    from softgl.compat.errors import GLError
+
+    if isinstance(exc, GLError):
+        return ProgramError(_gl_error_line(exc))
     lines = ["Traceback (most recent call last):", *program_traceback(exc)]
     text = "".join(traceback.format_exception_only(type(exc), exc)).strip().splitlines()
     return ProgramError(text[-1] if text else type(exc).__name__, lines + text[:-1])
+
+
+def _gl_error_line(exc: BaseException) -> str:
+    """A GLError as one line: the error, the call, the program's line that made it."""
+    from softgl.compat.enums import NAME_OF_VALUE
+
+    err = getattr(exc, "err", None)
+    name = NAME_OF_VALUE.get(err, f"GL error {err}") if isinstance(err, int) else "GL error"
+    desc = getattr(exc, "description", None)
+    desc = desc.decode("ascii", "replace") if isinstance(desc, bytes) else desc
+    reason = getattr(exc, "reason", "") or desc
+    call = getattr(exc.baseOperation, "__name__", exc.baseOperation) if getattr(exc, "baseOperation", None) else "a GL call"
+    frames = [fs for fs in traceback.extract_tb(exc.__traceback__) if _outside_softgl(fs)]
+    where = f" at {Path(frames[-1].filename).name}:{frames[-1].lineno}" if frames else ""
+    source = f" ({frames[-1].line.strip()})" if frames and frames[-1].line else ""
+    return f"GLError {name}{f' ({reason})' if reason else ''} from {call}{where}{source}"
+
+
+class RunTimeout(BaseException):
+    """--timeout expired (a BaseException, so the program's ``except Exception`` lets it through)."""
+
+
+@contextlib.contextmanager
+def _time_limit(seconds: Optional[float]) -> Iterator[None]:
+    """Raise :class:`RunTimeout` in the main thread after ``seconds`` of wall-clock time."""
+    if not seconds:
+        yield
+        return
+    if threading.current_thread() is not threading.main_thread():
+        raise ProgramError("--timeout works only when softgl run is called from the main thread")
+
+    def expired(signum: int, frame: Any) -> None:
+        raise RunTimeout()
+
+    previous = signal.signal(signal.SIGALRM, expired)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
 
 
 # --------------------------------------------------------------------------- the run
@@ -244,13 +300,17 @@ def run_program(opts: RunOptions, stderr: Optional[TextIO] = None) -> RunResult:
     """Run ``opts.program`` on softgl (see the module docstring).
 
     Headless (``opts.headless``) the frames go to ``opts.out`` -- a directory
-    (``frame_0001.png``, ...; earlier ``frame_*.png`` there are removed first) or an
-    ``.gif``/``.mp4`` file -- and the run ends after ``opts.frames`` frames (default:
-    1, or the last ``--events`` frame), at glutLeaveMainLoop / SystemExit, or when
-    the program has nothing left to do.  Raises :class:`ProgramError` (the program
-    failed or exited with a non-zero status) or :class:`UnimplementedCall`.
+    (``frame_0001.png``, ... ``frame_9999.png``, ``frame_10000.png`` ...; the
+    ``frame_NNNN.png`` files already there are deleted first, other files are left
+    alone) or an ``.gif``/``.mp4`` file -- and the run ends after ``opts.frames``
+    frames (default: 1, or the last ``--events`` frame), at glutLeaveMainLoop /
+    SystemExit, or when the program has nothing left to do.  Raises
+    :class:`ProgramError` (the program failed, exited with a non-zero status,
+    presented no frame into an animation, ran past ``opts.timeout`` seconds, or the
+    animation could not be written) or :class:`UnimplementedCall`.
     """
     from softgl import GLUT
+    from softgl.glut import loop
 
     err = stderr if stderr is not None else sys.stderr
     program = Path(opts.program)
@@ -268,8 +328,9 @@ def run_program(opts: RunOptions, stderr: Optional[TextIO] = None) -> RunResult:
         else:
             out_dir = out
             out_dir.mkdir(parents=True, exist_ok=True)
-            for stale in out_dir.glob("frame_[0-9][0-9][0-9][0-9].png"):
-                stale.unlink()
+            for stale in out_dir.iterdir():
+                if FRAME_NAME.fullmatch(stale.name):
+                    stale.unlink()
         env: dict[str, Optional[str]] = {
             "SOFTGL_HEADLESS": "1", "SOFTGL_CLOCK": "virtual", "SOFTGL_FRAMES": str(frames),
             "SOFTGL_OUT": str(out_dir), "SOFTGL_FRAME_MS": repr(clock.frame_ms),
@@ -279,33 +340,37 @@ def run_program(opts: RunOptions, stderr: Optional[TextIO] = None) -> RunResult:
     failure: Optional[ProgramError] = None
     presented = 0
     made_window = False
+    written: list[Path] = []
     try:
         GLUT._reset()
         with contextlib.ExitStack() as stack:
             stack.enter_context(temporary_environ(env))
             stack.enter_context(_program_argv(program, opts.args))
             stack.enter_context(shim.installed(shim.build_modules(session)))
+            stack.enter_context(toolkits.installed(session, opts.headless))  # pygame, glfw, pyglet, Qt
             if opts.headless:
                 stack.enter_context(patched_time(clock))
-                from softgl.glut import loop
-
                 loop._count_every_frame()  # swaps outside glutMainLoop are frames too
             try:
-                runpy.run_path(str(program), run_name="__main__")
+                with _time_limit(opts.timeout):
+                    runpy.run_path(str(program), run_name="__main__")
             except SystemExit as exc:
                 if exc.code not in (None, 0):
                     if isinstance(exc.code, int):
                         failure = ProgramError(f"{program.name} exited with status {exc.code}", status=exc.code)
                     else:
                         failure = ProgramError(str(exc.code))
+            except RunTimeout:
+                failure = ProgramError(f"{program.name} ran longer than --timeout {opts.timeout:g} s "
+                                       f"({clock.frames} frame(s) presented)", status=TIMEOUT_STATUS)
             except Exception as exc:  # the program's (or an unimplemented call's) failure
                 failure = _program_error(exc)
             presented = clock.frames
             made_window = GLUT._state.next_window_id > 1
+            written = loop._last_frames()  # the frames written, in order: no glob of the names
     finally:
         GLUT._reset()
     try:
-        written = sorted(out_dir.glob("frame_[0-9][0-9][0-9][0-9].png")) if out_dir is not None else []
         undelivered = sorted(k for k in session.pending if k <= frames)
         if undelivered and failure is None:
             err.write(f"softgl run: warning: events for frame(s) {', '.join(map(str, undelivered))} were not "
@@ -316,12 +381,33 @@ def run_program(opts: RunOptions, stderr: Optional[TextIO] = None) -> RunResult:
         if animation is not None:
             if not written:
                 raise ProgramError(f"{no_frame or program.name + ' presented no frame'}; nothing to write to {animation}")
-            write_animation(written, animation, opts.fps)
+            _write_animation(written, animation, opts.fps)
             written = []
         return RunResult(written, animation, presented, list(session.skipped_names), undelivered, no_frame)
     finally:
         if tmp is not None:
             shutil.rmtree(tmp, ignore_errors=True)
+
+
+def _write_animation(frames: list[Path], path: Path, fps: float) -> None:
+    """Frame PNGs -> a GIF/MP4 at ``fps``, streamed (softgl.output.animation's writer)."""
+    import numpy as np
+    from PIL import Image
+
+    from softgl.output.animation import write_animation
+    from softgl.output.images import OutputError
+
+    def images() -> Iterator[np.ndarray]:
+        for f in frames:
+            with Image.open(f) as im:
+                yield np.asarray(im.convert("RGB"))
+
+    try:
+        write_animation(images(), path, fps)
+    except OutputError as exc:
+        raise ProgramError(str(exc)) from None
+    except OSError as exc:  # the encoder's own write failed (a full disk)
+        raise ProgramError(f"cannot write {path}: {exc.strerror or exc}") from None
 
 
 def _why_no_frame(made_window: bool, session: Session) -> str:
@@ -331,25 +417,3 @@ def _why_no_frame(made_window: bool, session: Session) -> str:
         return "it never called glutMainLoop, glutSwapBuffers, or glFlush/glFinish in a single-buffered window"
     return ("its callbacks never called glutSwapBuffers (double-buffered window) or glFlush/glFinish "
             "(single-buffered)")
-
-
-def write_animation(frames: list[Path], path: Path, fps: float) -> Path:
-    """Frame PNGs -> a GIF/MP4 at ``fps`` (softgl.output.animation when present, else Pillow's GIF writer)."""
-    import numpy as np
-    from PIL import Image
-
-    images = []
-    for f in frames:
-        with Image.open(f) as im:
-            images.append(np.asarray(im.convert("RGB")))
-    try:
-        from softgl.output import animation as _animation
-    except ImportError:  # pragma: no cover - the module is another engineer's, may be absent
-        _animation = None
-    if _animation is not None and hasattr(_animation, "write_animation"):
-        return Path(_animation.write_animation(images, path, fps))
-    if path.suffix.lower() != ".gif":
-        raise ProgramError(f"cannot write {path.suffix} without softgl.output.animation (use .gif)")
-    pil = [Image.fromarray(a) for a in images]
-    pil[0].save(path, save_all=True, append_images=pil[1:], duration=round(1000.0 / fps), loop=0)
-    return path
