@@ -14,9 +14,10 @@ from .enums import table
 MATRIX_MODES = table(MODELVIEW="modelview", PROJECTION="projection", TEXTURE="texture")
 
 
-def _from_gl(m) -> np.ndarray:
-    """16 values in GL's column-major order (or a 4x4 array as glGet returns it) -> matrix."""
-    return exactly(m, 16).reshape(4, 4).T
+def _from_gl(m, dtype=np.float64) -> np.ndarray:
+    """16 values in GL's column-major order (or a 4x4 array as glGet returns it) -> matrix
+    (the f commands' GLfloats: dtype float32)."""
+    return exactly(m, 16).astype(dtype).astype(np.float64).reshape(4, 4).T
 
 
 @command
@@ -31,7 +32,7 @@ def glLoadIdentity(ctx):
 
 @command
 def glLoadMatrixf(ctx, m):
-    ctx.state.current_matrix_stack.top = _from_gl(np.asarray(m, dtype=np.float32))
+    ctx.state.current_matrix_stack.top = _from_gl(m, np.float32)
 
 
 @command
@@ -41,7 +42,7 @@ def glLoadMatrixd(ctx, m):
 
 @command
 def glMultMatrixf(ctx, m):
-    ctx.state.current_matrix_stack.multiply(_from_gl(np.asarray(m, dtype=np.float32)))
+    ctx.state.current_matrix_stack.multiply(_from_gl(m, np.float32))
 
 
 @command
@@ -51,7 +52,7 @@ def glMultMatrixd(ctx, m):
 
 @command
 def glLoadTransposeMatrixf(ctx, m):
-    ctx.state.current_matrix_stack.top = _from_gl(np.asarray(m, dtype=np.float32)).T
+    ctx.state.current_matrix_stack.top = _from_gl(m, np.float32).T
 
 
 @command
@@ -61,7 +62,7 @@ def glLoadTransposeMatrixd(ctx, m):
 
 @command
 def glMultTransposeMatrixf(ctx, m):
-    ctx.state.current_matrix_stack.multiply(_from_gl(np.asarray(m, dtype=np.float32)).T)
+    ctx.state.current_matrix_stack.multiply(_from_gl(m, np.float32).T)
 
 
 @command

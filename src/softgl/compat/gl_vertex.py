@@ -14,7 +14,7 @@ from ..pipeline.lighting import material_arrays
 from ..pipeline.records import PRIMITIVE_MODES, VertexBatch
 from ..pipeline.transform import homogeneous
 from . import core, errors
-from .convert import exactly, signed_to_float, unsigned_to_float, vector
+from .convert import SUFFIX_TYPES, c_array, c_arguments, c_value, exactly, real, signed_to_float, unsigned_to_float, vector
 from .core import command, invalid_enum, invalid_value, lookup
 from .enums import CONSTANTS as C
 from .enums import table
@@ -167,7 +167,7 @@ def _set_edge_flag(flag: bool):
 
 def glEdgeFlag(flag, *_ignored):
     """glEdgeFlag(flag): GL 2.1 section 2.6.2, whether the following vertices start boundary edges."""
-    _set_edge_flag(bool(flag))
+    _set_edge_flag(bool(c_value("b", flag, 1)))
 
 
 def glEdgeFlagv(flag, *_ignored):
@@ -185,41 +185,55 @@ _INT_TYPES = {"b": (8, True), "s": (16, True), "i": (32, True),
               "ub": (8, False), "us": (16, False), "ui": (32, False)}
 
 
-def _to_float(suffix: str):
+def _to_float(suffix: str, vector_form: bool):
+    """Components of a gl*{suffix} call as ctypes passes them (a vector's as the numbers
+    convert.exactly read), integers mapped by table 2.9."""
+    codes = SUFFIX_TYPES[suffix] * 4
     if suffix in ("f", "d"):
-        return lambda values: tuple(float(v) for v in values)
+        return lambda values: c_arguments(codes, tuple(values))
     bits, signed = _INT_TYPES[suffix]
-    if signed:
-        return lambda values: signed_to_float([int(v) for v in values], bits)
-    return lambda values: unsigned_to_float([int(v) for v in values], bits)
+    to_float = signed_to_float if signed else unsigned_to_float
+    if vector_form:
+        return lambda values: to_float(c_arguments(codes, tuple(int(v) for v in values)), bits)
+    return lambda values: to_float(c_arguments(codes, tuple(values)), bits)
+
+
+def _coordinates(suffix: str):
+    """Vertex coordinates as ctypes accepts them (a wrong type raises ArgumentError); float
+    coordinates are kept in double precision, integers as ctypes wraps them."""
+    if suffix in ("f", "d"):
+        return lambda *values: tuple(real(v, i + 1) for i, v in enumerate(values))
+    codes = SUFFIX_TYPES[suffix] * 4
+    return lambda *values: c_arguments(codes, values)
 
 
 def _make_vertex(n: int, suffix: str, vector_form: bool):
     pad = {2: (0.0, 1.0), 3: (1.0,), 4: ()}[n]
+    convert = _coordinates(suffix)
     if vector_form:
         def f(v, *_ignored):
             values = tuple(exactly(v, n))
             _vertex(*(values + pad), n)
     elif n == 3:
         def f(x, y, z, *_ignored):
-            _vertex(x, y, z, 1.0, 3)
+            _vertex(*convert(x, y, z), 1.0, 3)
     elif n == 2:
         def f(x, y, *_ignored):
-            _vertex(x, y, 0.0, 1.0, 2)
+            _vertex(*convert(x, y), 0.0, 1.0, 2)
     else:
         def f(x, y, z, w, *_ignored):
-            _vertex(x, y, z, w, 4)
+            _vertex(*convert(x, y, z, w), 4)
     return _named(f, f"glVertex{n}{suffix}{'v' if vector_form else ''}")
 
 
 def _make_normal(suffix: str, vector_form: bool):
-    convert = _to_float(suffix)
+    convert = _to_float(suffix, vector_form)
     if vector_form:
         def f(v, *_ignored):
             _set_normal(convert(exactly(v, 3)))
     elif suffix in ("f", "d"):
         def f(nx, ny, nz, *_ignored):
-            _set_normal((float(nx), float(ny), float(nz)))
+            _set_normal((real(nx, 1), real(ny, 2), real(nz, 3)))
     else:
         def f(nx, ny, nz, *_ignored):
             _set_normal(convert((nx, ny, nz)))
@@ -227,7 +241,7 @@ def _make_normal(suffix: str, vector_form: bool):
 
 
 def _make_color(n: int, suffix: str, vector_form: bool):
-    convert = _to_float(suffix)
+    convert = _to_float(suffix, vector_form)
     if vector_form:
         def f(v, *_ignored):
             c = convert(exactly(v, n))
@@ -265,8 +279,8 @@ def glVertex3f(x, y, z, *_ignored):
     # converted, and checked, all at once at glEnd.
     ctx = core._current.ctx or core.current()
     recorder = ctx.recorder
-    if recorder is None or recorder.slow:
-        return _vertex(x, y, z, 1.0, 3)
+    if recorder is None or recorder.slow or not type(x) is type(y) is type(z) is float:
+        return _vertex(real(x, 1), real(y, 2), real(z, 3), 1.0, 3)
     recorder.positions.extend((x, y, z, 1.0))
     state = ctx.state
     recorder.normals.extend(state.current_normal)
@@ -275,9 +289,10 @@ def glVertex3f(x, y, z, *_ignored):
 
 def glNormal3f(nx, ny, nz, *_ignored):
     ctx = core._current.ctx or core.current()
+    normal = (real(nx, 1), real(ny, 2), real(nz, 3))
     if ctx.compiling_list is not None:
-        return _set_normal((float(nx), float(ny), float(nz)))
-    ctx.state.current_normal = (float(nx), float(ny), float(nz))
+        return _set_normal(normal)
+    ctx.state.current_normal = normal
 
 
 _generated["glVertex3f"] = glVertex3f
@@ -311,7 +326,9 @@ class PointerSource:
             data = np.frombuffer(data, dtype=dtype)
         elif isinstance(data, (list, tuple)):
             # PyOpenGL converts a Python sequence once, when the pointer is set.
-            data = np.array(data, dtype=dtype)
+            data = np.frombuffer(c_array(data, dtype), dtype=dtype)
+        elif not isinstance(data, (np.ndarray, ctypes.Array)):
+            data = _array_of(data)
         self.data = data
         self.dtype = dtype
         self.size = size
@@ -339,6 +356,20 @@ class PointerSource:
             else:
                 rows = rows / float(info.max)
         return rows
+
+
+def _array_of(data) -> np.ndarray:
+    """Client memory given as another object: one with the buffer or array interface. A ctypes
+    pointer, an address or a string has no length softgl could read it by: TypeError, one line."""
+    try:
+        arr = np.asarray(data)
+    except (TypeError, ValueError, NotImplementedError):
+        arr = None
+    if arr is None or arr.ndim == 0 or arr.dtype.kind not in "biuf":
+        raise TypeError(f"softgl reads client arrays from Python objects of known size (a numpy or ctypes "
+                        f"array, a list, bytes), not from {type(data).__name__}: a pointer or an address "
+                        f"has no length to read by")
+    return arr
 
 
 def _pointer(ctx, name, size, gl_type, stride, pointer, sizes, types, normalized):
@@ -567,17 +598,35 @@ def _draw_or_record(ctx, batch) -> None:
     ctx.draw(batch)
 
 
-@command
+def _indices_as_passed(type, indices):
+    """glDrawElements' indices as PyOpenGL passes them to GL, and returns them: a sequence as a
+    ctypes array (ctypes wraps -1 to 2^32 - 1, an index the arrays do not have), a numpy array
+    as one of the index type, bytes and ctypes arrays as given."""
+    dtype = INDEX_TYPES.get(type)
+    if dtype is None or indices is None or isinstance(indices, (bytes, bytearray, memoryview, ctypes.Array)):
+        return indices
+    if isinstance(indices, (list, tuple)):
+        return c_array(indices, dtype)
+    return _array_of(indices).astype(dtype, copy=False).ravel()
+
+
+@command(error_result=lambda args: _indices_as_passed(*args[2:4]) if len(args) >= 4 else None)
 def glDrawElements(ctx, mode, count, type, indices):
+    """glDrawElements(mode, count, type, indices): GL 2.1 section 2.8. Returns the indices as
+    PyOpenGL does (see _indices_as_passed)."""
+    indices = _indices_as_passed(type, indices)
     mode = lookup(BEGIN_MODES, mode, "bad primitive mode")
     dtype = lookup(INDEX_TYPES, type, "type must be GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_UNSIGNED_INT")
-    count = int(count)
     if count < 0:
         raise invalid_value("negative count")
-    if isinstance(indices, (bytes, bytearray, memoryview)):
-        idx = np.frombuffer(indices, dtype=dtype)
+    if indices is None:
+        idx = np.zeros(0, dtype)   # no index memory: nothing drawn
+    elif isinstance(indices, np.ndarray):
+        idx = indices
     else:
-        idx = np.asarray(indices, dtype=dtype).ravel()
+        buffer = memoryview(indices).cast("B")
+        idx = np.frombuffer(buffer, dtype=dtype, count=len(buffer) // np.dtype(dtype).itemsize)
+    result = indices
     idx = idx[:count]
     if idx.dtype != np.uint32 or ctx.compiling_list is not None:
         # The pipeline indexes with uint32 (the rasteriser's corner type): GL_UNSIGNED_INT
@@ -587,6 +636,7 @@ def glDrawElements(ctx, mode, count, type, indices):
     batch = _array_batch(ctx, mode, 0, 0, idx)
     if batch is not None and count:
         _draw_or_record(ctx, batch)
+    return result
 
 
 def _draw_elements_typed(gl_type_name: str, suffix: str):
@@ -594,7 +644,7 @@ def _draw_elements_typed(gl_type_name: str, suffix: str):
 
     def f(mode, indices, *_ignored):
         arr = np.asarray(indices).ravel()
-        glDrawElements(mode, arr.size, gl_type, arr)
+        return glDrawElements(mode, arr.size, gl_type, arr)
     return _named(f, f"glDrawElements{suffix}")
 
 
@@ -626,7 +676,10 @@ def glArrayElement(ctx, i):
 
 def _make_rect(suffix: str, vector_form: bool):
     """glRect (GL 2.1 section 2.10): Begin(POLYGON), the four corners counter-clockwise, End."""
+    convert = _coordinates(suffix)
+
     def rect(x1, y1, x2, y2):
+        x1, y1, x2, y2 = convert(x1, y1, x2, y2)
         ctx = core.current()
         if ctx.in_begin_end:
             # Section 2.6.3: not allowed between glBegin and glEnd; the open primitive goes on.
@@ -639,7 +692,8 @@ def _make_rect(suffix: str, vector_form: bool):
     if vector_form:
         def f(v1, v2, *_ignored):
             a, b = exactly(v1, 2), exactly(v2, 2)
-            rect(a[0], a[1], b[0], b[1])
+            corners = (a[0], a[1], b[0], b[1])
+            rect(*(corners if suffix in ("f", "d") else (int(c) for c in corners)))
     else:
         def f(x1, y1, x2, y2, *_ignored):
             rect(x1, y1, x2, y2)

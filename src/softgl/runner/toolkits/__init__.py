@@ -87,6 +87,24 @@ class Presenter(Protocol):
         """One warning line on the run's stderr."""
 
 
+def _glut_session() -> Any:
+    """GLUT's current session object (softgl.glut.session), None where GLUT has none yet."""
+    try:
+        from softgl.glut import session
+    except ImportError:
+        return None
+    return session.current()
+
+
+def stop_signal() -> BaseException:
+    """The runner's stop signal (GLUT's FrameLimit, a ``SystemExit(0)``): the run is over."""
+    try:
+        from softgl.glut.session import FrameLimit
+    except ImportError:
+        from softgl.glut.loop import FrameLimit
+    return FrameLimit()
+
+
 class RunPresenter:
     """:class:`Presenter` over ``softgl run``'s session (its clock, scripted events and stderr)
     and GLUT's frame sink (frame limit, output directory, written frames), so a toolkit's
@@ -98,12 +116,6 @@ class RunPresenter:
         self._deliver: Optional[Callable[[Sequence[Any]], None]] = None
         self.shown = 0  # frames shown in a window (not headless)
 
-    @property
-    def _sink(self) -> Any:
-        from softgl.glut.state import _state
-
-        return _state
-
     def start(self, deliver: Callable[[Sequence[Any]], None]) -> None:
         first = self._deliver is None
         self._deliver = deliver
@@ -111,28 +123,44 @@ class RunPresenter:
             self._hand_over(self.session.clock.frames + 1)
 
     def present(self, ctx: Any) -> None:
-        from softgl.glut.loop import FrameLimit
-
-        if not self.headless:
+        glut = _glut_session()
+        if glut is not None:  # GLUT's session object: its limit, sink and clock
+            glut.present(ctx.image, on_screen=not self.headless)
+            number = glut.frames_presented
+        elif not self.headless:
             self.shown += 1
             return
-        s = self._sink
+        else:
+            number = self._present_to_glut_state(ctx)
+        if self.headless:
+            clock = self.session.clock
+            clock.frames = max(clock.frames, number)  # time.time() of the next frame
+            self._hand_over(number + 1)
+
+    def _present_to_glut_state(self, ctx: Any) -> int:
+        """GLUT's frame sink before it was a session object (glut.state's frame counters)."""
+        from softgl.glut.state import _state as s
+
         if s.frames_presented >= s.frame_limit:
-            raise FrameLimit()  # one more frame after the limit: the run is over
+            raise stop_signal()  # one more frame after the limit: the run is over
         s.frames_presented += 1
         if s.out_dir is not None:
             s.out_dir.mkdir(parents=True, exist_ok=True)
             path = Path(s.out_dir) / f"frame_{s.frames_presented:04d}.png"
             ctx.save(str(path))
             s.saved_frames.append(path)
-        clock = self.session.clock
-        clock.frames = max(clock.frames, s.frames_presented - 1) + 1
-        self._hand_over(clock.frames + 1)
+        return int(s.frames_presented)
 
     @property
     def limit_reached(self) -> bool:
-        s = self._sink
-        return self.headless and s.frames_presented >= s.frame_limit
+        if not self.headless:
+            return False
+        glut = _glut_session()
+        if glut is not None:
+            return bool(glut.limit_reached)
+        from softgl.glut.state import _state as s
+
+        return bool(s.frames_presented >= s.frame_limit)
 
     def elapsed_ms(self) -> int:
         return int(self.session.clock.elapsed_ms())

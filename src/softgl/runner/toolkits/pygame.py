@@ -31,7 +31,7 @@ from typing import Any, Callable, Optional, Sequence
 
 import numpy as np
 
-from . import Presenter, ToolkitError
+from . import Presenter, ToolkitError, stop_signal
 
 DEFAULT_ATTRIBUTES = {"GL_DEPTH_SIZE": 16, "GL_STENCIL_SIZE": 0, "GL_ALPHA_SIZE": 0, "GL_DOUBLEBUFFER": 1,
                       "GL_MULTISAMPLEBUFFERS": 0, "GL_MULTISAMPLESAMPLES": 0}
@@ -278,15 +278,10 @@ class PygameGL:
     def wait(self, timeout: int = 0) -> Any:
         """pygame.event.wait headless: the next queued event; with none, the run is over
         (or, given a timeout, NOEVENT at once)."""
-        from softgl.glut.loop import FrameLimit
-
-        event = self.real_wait_poll()
+        event = self.pg.event.poll()
         if event.type != self.pg.NOEVENT or timeout:
             return event
-        raise FrameLimit()  # nothing queued and nothing can come: the program has nothing left to do
-
-    def real_wait_poll(self) -> Any:
-        return self.pg.event.poll()
+        raise stop_signal()  # nothing queued and nothing can come: the program has nothing left to do
 
     def release(self) -> None:
         if self.ctx is not None:

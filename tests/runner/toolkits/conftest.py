@@ -1,0 +1,105 @@
+"""Helpers of the toolkit comparisons: each toolkit's program run by ``softgl run`` (in this
+process, headless) and by its reference harness (the real toolkit on Mesa llvmpipe under a
+private Xvfb, a subprocess), frame by frame with the GLUT programs' tolerance."""
+from __future__ import annotations
+
+import contextlib
+import io
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Iterator
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from conformance import compare
+from softgl.runner import RunOptions, parse_events, run_program
+
+from ..conftest import ReferenceRun, reference_command, reference_env
+from ._frames import split_frames
+from ..test_vs_freeglut import BAD_LEVEL, MAX_BAD_FRACTION, P999_LIMIT
+
+HERE = Path(__file__).resolve().parent
+PROGRAMS = HERE / "programs"
+
+
+class ToolkitReferenceRun(ReferenceRun):
+    """A reference harness run whose frames may differ in size (:mod:`._frames`)."""
+
+    def result(self, timeout: float = 120.0) -> tuple[list[np.ndarray], str, str]:  # type: ignore[override]
+        flat, stdout, renderer = super().result(timeout)
+        if not isinstance(flat, list):
+            with np.load(self.out) as data:
+                self._result = (split_frames(flat, data["shapes"]), stdout, renderer)  # type: ignore[assignment]
+        return self._result  # type: ignore[return-value]
+
+
+@dataclass(frozen=True)
+class Case:
+    program: str
+    frames: int
+    events: str = ""
+    fps: float = 30.0
+    start: float = 0.0
+    expect_frames: int = 0  # frames the program presents before it stops (0: ``frames``)
+    max_differing: int = 0  # pixels differing at all over every frame, as measured (0 for most)
+
+
+def start_references(toolkit: str, cases: list[Case], display: str, tmp: Path,
+                     extra_env: dict[str, str]) -> dict[str, ReferenceRun]:
+    """Every case's reference run, started at once (they run in parallel)."""
+    env = dict(reference_env(display), **extra_env)
+    harness = HERE / f"_reference_{toolkit}.py"
+    runs = {}
+    for case in cases:
+        out = tmp / f"{case.program}.npz"
+        argv = reference_command(PROGRAMS / toolkit / f"{case.program}.py", out, case.frames, case.fps, case.start,
+                                 case.events, harness=harness)
+        runs[case.program] = ToolkitReferenceRun(argv, env, out)
+    return runs
+
+
+@contextlib.contextmanager
+def killing(runs: dict[str, ReferenceRun]) -> Iterator[dict[str, ReferenceRun]]:
+    try:
+        yield runs
+    finally:
+        for run in runs.values():
+            run.kill()
+
+
+def softgl_frames(toolkit: str, case: Case, out: Path) -> tuple[list[np.ndarray], str]:
+    """The frames and stdout of ``softgl run`` (headless) on the case's program."""
+    stdout = io.StringIO()
+    with contextlib.redirect_stdout(stdout):
+        result = run_program(RunOptions(PROGRAMS / toolkit / f"{case.program}.py", frames=case.frames, out=out,
+                                        fps=case.fps, start=case.start,
+                                        events=parse_events(case.events) if case.events else {}))
+    images = []
+    for path in result.frames:
+        with Image.open(path) as im:
+            images.append(np.asarray(im.convert("RGB")))
+    return images, stdout.getvalue()
+
+
+def assert_frames_match(toolkit: str, case: Case, reference: ReferenceRun, tmp_path: Path) -> int:
+    """Same stdout, frame count and frames (within the GLUT comparison's tolerance) as the
+    reference run; returns the total number of differing pixels."""
+    real_frames, real_stdout, renderer = reference.result()
+    assert "llvmpipe" in renderer or "softpipe" in renderer, renderer
+    ours, our_stdout = softgl_frames(toolkit, case, tmp_path)
+    assert our_stdout == real_stdout
+    assert len(ours) == len(real_frames) == (case.expect_frames or case.frames)
+    differing = 0
+    for k, (mine, real) in enumerate(zip(ours, real_frames), start=1):
+        assert len(np.unique(real.reshape(-1, 3), axis=0)) > 1, f"frame {k} of the reference is one flat colour"
+        assert mine.shape == real.shape, f"frame {k}: {mine.shape} vs {real.shape}"
+        differing += int((mine != real).any(axis=-1).sum())
+        bad, p999, (r, c), diff = compare.image_stats(mine, real)
+        if bad > MAX_BAD_FRACTION or p999 > P999_LIMIT:
+            path = compare._write_failure(mine, real, diff, f"{toolkit}_{case.program}_frame{k}")
+            pytest.fail(f"{case.program} frame {k}: {bad * 100:.3f}% of pixels off by > {BAD_LEVEL}/255, "
+                        f"99.9th percentile {p999:.2f}/255; worst pixel row {r} col {c}: ours "
+                        f"{tuple(mine[r, c])} vs reference {tuple(real[r, c])}; images in {path.parent}")
+    return differing

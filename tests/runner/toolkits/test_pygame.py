@@ -1,0 +1,133 @@
+"""pygame programs under ``softgl run`` against the same programs on the real pygame (an
+OPENGL window, SDL's X11 driver) and Mesa llvmpipe under Xvfb (``_reference_pygame.py``), with
+the same virtual clock and scripted events: same stdout, same frames.  And headless without a
+display, the one-line errors, the windowed mode."""
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+from typing import Iterator
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from softgl.runner import ProgramError, RunOptions, run_program
+
+from .conftest import PROGRAMS, Case, assert_frames_match, killing, start_references
+
+pygame = pytest.importorskip("pygame") if not os.environ.get("CI") else __import__("pygame")
+
+CASES = [
+    Case("spin_cube", 4),                                                   # lit, get_ticks, Clock.tick
+    Case("keys_mouse", 8, "2:special:LEFT,3:specialup:LEFT,3:key:f,4:mouse:left:down:40:30,4:motion:50:35,"
+                          "5:motion:70:20,5:mouse:left:up:70:20,6:key:c,6:special:UP,7:specialup:UP,8:key:esc",
+         expect_frames=7),
+    # display list + vertex arrays, time.time(): 2 pixels 1/255 off (frames 1 and 3, the colour-interpolated fan)
+    Case("lists_arrays", 4, fps=10.0, start=1_000_000_000.0, max_differing=2),
+    # set_mode again with a new size: 5 pixels 1/255 off (frames 2, 3, 5, the specular highlight)
+    Case("resize", 5, "2:key:r,4:key:r", max_differing=5),
+]
+
+
+@pytest.fixture(scope="module")
+def references(xvfb_display: str, tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict]:
+    runs = start_references("pygame", CASES, xvfb_display, tmp_path_factory.mktemp("pygame"),
+                            {"SDL_AUDIODRIVER": "dummy", "PYGAME_HIDE_SUPPORT_PROMPT": "1"})
+    with killing(runs):
+        yield runs
+
+
+@pytest.mark.parametrize("case", CASES, ids=[c.program for c in CASES])
+def test_frames_match_real_pygame(case: Case, references: dict, tmp_path: Path) -> None:
+    differing = assert_frames_match("pygame", case, references[case.program], tmp_path)
+    assert differing <= case.max_differing  # pixels differing at all, over every frame (as measured)
+
+
+def _cli(args: list[str], cwd: Path, env: dict[str, str]) -> subprocess.CompletedProcess:
+    code = "import sys, softgl.commands.run; from softgl.cli import main; sys.exit(main())"
+    return subprocess.run([sys.executable, "-c", code, "run", *args], cwd=cwd, env=env, capture_output=True,
+                          text=True, timeout=300)
+
+
+def test_headless_needs_no_display(tmp_path: Path) -> None:
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY") and not k.startswith("SOFTGL_")}
+    proc = _cli(["--frames", "2", str(PROGRAMS / "pygame" / "spin_cube.py")], tmp_path, env)
+    assert proc.returncode == 0, proc.stderr
+    assert sorted(p.name for p in (tmp_path / "frames").iterdir()) == ["frame_0001.png", "frame_0002.png"]
+    assert "frame at 33 ms; tick 33" in proc.stdout
+
+
+def _program(tmp_path: Path, body: str) -> Path:
+    path = tmp_path / "prog.py"
+    path.write_text(body)
+    return path
+
+
+def test_core_profile_is_one_line(tmp_path: Path) -> None:
+    prog = _program(tmp_path, "import pygame\npygame.init()\n"
+                              "pygame.display.gl_set_attribute(pygame.GL_CONTEXT_MAJOR_VERSION, 3)\n"
+                              "pygame.display.gl_set_attribute(pygame.GL_CONTEXT_MINOR_VERSION, 3)\n"
+                              "pygame.display.gl_set_attribute(pygame.GL_CONTEXT_PROFILE_MASK, "
+                              "pygame.GL_CONTEXT_PROFILE_CORE)\n"
+                              "pygame.display.set_mode((64, 64), pygame.OPENGL | pygame.DOUBLEBUF)\n")
+    with pytest.raises(ProgramError) as info:
+        run_program(RunOptions(prog, out=tmp_path / "f"))
+    assert info.value.message == ("pygame.display.set_mode: an OpenGL 3.3 core-profile context was asked for "
+                                  "(gl_set_attribute); softgl is OpenGL 2.1's fixed-function pipeline")
+
+
+def test_attributes_choose_the_buffers(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    prog = _program(tmp_path, "import pygame\nfrom OpenGL.GL import *\npygame.init()\n"
+                              "pygame.display.gl_set_attribute(pygame.GL_DEPTH_SIZE, 0)\n"
+                              "pygame.display.gl_set_attribute(pygame.GL_STENCIL_SIZE, 8)\n"
+                              "pygame.display.gl_set_attribute(pygame.GL_MULTISAMPLESAMPLES, 4)\n"
+                              "pygame.display.set_mode((32, 16), pygame.OPENGL | pygame.DOUBLEBUF)\n"
+                              "g = pygame.display.gl_get_attribute\n"
+                              "print(g(pygame.GL_DEPTH_SIZE), g(pygame.GL_STENCIL_SIZE), g(pygame.GL_MULTISAMPLESAMPLES),"
+                              " g(pygame.GL_DOUBLEBUFFER), glGetIntegerv(GL_DEPTH_BITS), glGetIntegerv(GL_STENCIL_BITS))\n"
+                              "glClearColor(1, 0, 0, 1)\nglClear(GL_COLOR_BUFFER_BIT)\npygame.display.flip()\n")
+    import io
+
+    err = io.StringIO()
+    result = run_program(RunOptions(prog, out=tmp_path / "f"), stderr=err)
+    assert capsys.readouterr().out.splitlines()[-1] == "0 8 0 1 0 8"
+    assert err.getvalue() == ("softgl run: warning: pygame: a multisample buffer (4 samples) was asked for; "
+                              "softgl has none (gl_get_attribute reads 0)\n")
+    with Image.open(result.frames[0]) as im:
+        assert im.size == (32, 16) and im.getpixel((0, 0))[:3] == (255, 0, 0)
+
+
+def test_event_wait_with_nothing_queued_ends_the_run(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    prog = _program(tmp_path, "import pygame\nfrom OpenGL.GL import *\npygame.init()\n"
+                              "pygame.display.set_mode((8, 8), pygame.OPENGL | pygame.DOUBLEBUF)\n"
+                              "pygame.event.get()\n"
+                              "while True:\n    glClear(GL_COLOR_BUFFER_BIT)\n    pygame.display.flip()\n"
+                              "    e = pygame.event.wait()\n    print('got', pygame.event.event_name(e.type))\n")
+    result = run_program(RunOptions(prog, frames=5, out=tmp_path / "f"))
+    assert result.presented == 1 and capsys.readouterr().out == ""
+
+
+@pytest.mark.parametrize("module, line", [
+    ("wx.glcanvas", "wxPython's GLCanvas (wx.glcanvas) is not supported by softgl run"),
+    ("pyopengltk", "pyopengltk (Tk's OpenGLFrame) is not supported by softgl run"),
+    ("kivy.app", "kivy (its own OpenGL ES window) is not supported by softgl run"),
+])
+def test_unsupported_toolkits_get_one_line(module: str, line: str, tmp_path: Path) -> None:
+    (tmp_path / "wx").mkdir()  # wxPython installed: its GLCanvas is what the line is about
+    (tmp_path / "wx" / "__init__.py").write_text("")
+    prog = _program(tmp_path, f"import {module}\n")
+    with pytest.raises(ProgramError) as info:
+        run_program(RunOptions(prog, out=tmp_path / "f"))
+    assert info.value.message == (f"{line}: it runs GLUT (PyOpenGL's OpenGL.GLUT), pygame, glfw, pyglet and Qt "
+                                  f"(QOpenGLWidget, QGLWidget) programs")
+
+
+def test_raw_glx_through_ctypes_gets_one_line(tmp_path: Path) -> None:
+    prog = _program(tmp_path, "import ctypes\nlib = ctypes.CDLL('libGL.so.1')\n")
+    with pytest.raises(ProgramError) as info:
+        run_program(RunOptions(prog, out=tmp_path / "f"))
+    assert info.value.message.startswith("libGL.so.1 loaded through ctypes (raw GLX/EGL/WGL) is not supported by "
+                                         "softgl run")
