@@ -8,6 +8,7 @@ import inspect
 import threading
 
 from . import errors
+from .convert import PARAMETERS, c_arguments
 from .errors import GLError, NoContextError, Signal
 
 class _CurrentContext(threading.local):
@@ -108,30 +109,38 @@ def command(func=None, *, inside_begin_end: bool = False, error_result=None, flu
 
     Like PyOpenGL's ctypes entry points (C calls take surplus arguments), a command ignores
     arguments past its last one; extra_arguments=False for those PyOpenGL writes in Python,
-    which do not.
+    which do not. Scalar arguments are first converted as ctypes converts them for PyOpenGL
+    (convert.PARAMETERS): a wrong type raises ctypes.ArgumentError and GL never sees the call.
+
+    A failing command returns `error_result` (called with the arguments when callable): what
+    PyOpenGL returns when GL refuses the call.
     """
     def wrap(f):
         compiled = f.__name__ not in NOT_COMPILED
         limit = positional_limit(f, skip=1) if extra_arguments else None
+        codes = PARAMETERS.get(f.__name__)
+        failed = error_result if callable(error_result) else (lambda args: error_result)
 
         @functools.wraps(f)
         def gl_command(*args):
             if limit is not None and len(args) > limit:
                 args = args[:limit]
+            if codes:
+                args = c_arguments(codes, args)
             ctx = _current.ctx or current()
             if compiled and ctx.compiling_list is not None and record_in_list(ctx, gl_command, args):
-                return error_result
+                return failed(args)
             if ctx.in_begin_end:
                 if not inside_begin_end:
                     fail(ctx, errors.INVALID_OPERATION, gl_command, args)
-                    return error_result
+                    return failed(args)
             elif flushes and ctx.pending:
                 ctx.flush()
             try:
                 return f(ctx, *args)
             except Signal as signal:
                 fail(ctx, signal.code, gl_command, args, signal.why)
-                return error_result
+                return failed(args)
         gl_command.__wrapped_command__ = f
         return gl_command
     return wrap(func) if func is not None else wrap

@@ -82,6 +82,7 @@ def _begin(ctx, mode):
 
 
 def glBegin(mode):
+    mode = c_value("e", mode, 1)
     ctx = core.current()
     if ctx.compiling_list is not None and core.record_in_list(ctx, glBegin, (mode,)):
         return
@@ -379,9 +380,10 @@ def _pointer(ctx, name, size, gl_type, stride, pointer, sizes, types, normalized
         raise invalid_enum("bad array type")
     if int(stride) < 0:
         raise invalid_value("negative stride")
+    source = PointerSource(pointer, int(gl_type), int(size), int(stride), normalized) if pointer is not None else None
     array = getattr(ctx.state.client, name)
     array.size = int(size)
-    array.data = PointerSource(pointer, int(gl_type), int(size), int(stride), normalized) if pointer is not None else None
+    array.data = source
 
 
 @command(inside_begin_end=True)
