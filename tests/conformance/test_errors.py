@@ -18,6 +18,7 @@ own error checking on (measured in a subprocess, see _pyopengl_raises.py).
 from __future__ import annotations
 
 import json
+import math
 import os
 import subprocess
 import sys
@@ -234,6 +235,73 @@ CASES: list[Case] = [
          setup=(lambda GL: GL.glPointSize(3.0),), queries=(_float_q("GL_POINT_SIZE"),)),
     Case("line_width_zero_as_float", lambda GL: GL.glLineWidth(1e-46), INVALID_VALUE, spec="3.4.2",
          setup=(lambda GL: GL.glLineWidth(2.0),), queries=(_float_q("GL_LINE_WIDTH"),)),
+    # -- NaN and inf (section 2.1.1: unspecified results, no crash). softgl tests the ranges as
+    # Mesa does (x < low || x > high, x <= 0), on the GLfloat received, so NaN passes them, as
+    # does an infinite attenuation or size (docs/CONFORMANCE.md, "Where softgl copies Mesa").
+    *[Case(f"{cmd}_{pname[3:].lower()}_{label}", call, error, spec="2.1.1, 2.14.2")
+      for pname in ("GL_SPOT_EXPONENT", "GL_SPOT_CUTOFF", "GL_CONSTANT_ATTENUATION", "GL_LINEAR_ATTENUATION",
+                    "GL_QUADRATIC_ATTENUATION")
+      for label, value, error in (
+          ("nan", math.nan, NO_ERROR), ("minus_inf", -math.inf, INVALID_VALUE),
+          ("inf", math.inf, NO_ERROR if pname.endswith("ATTENUATION") else INVALID_VALUE),
+          ("1e39", 1e39, NO_ERROR if pname.endswith("ATTENUATION") else INVALID_VALUE),
+          ("minus_denormal", -1e-46, NO_ERROR))   # -0 as a GLfloat
+      for cmd, call in (("lightf", lambda GL, p=pname, v=value: GL.glLightf(GL.GL_LIGHT0, getattr(GL, p), v)),
+                        ("lightfv", lambda GL, p=pname, v=value: GL.glLightfv(GL.GL_LIGHT0, getattr(GL, p), [v])))],
+    Case("spot_exponent_above_128_as_double_only", lambda GL: GL.glLightfv(GL.GL_LIGHT0, GL.GL_SPOT_EXPONENT,
+                                                                          [128.000000001]), NO_ERROR, spec="2.14.2"),
+    Case("lighti_spot_cutoff_91", lambda GL: GL.glLighti(GL.GL_LIGHT0, GL.GL_SPOT_CUTOFF, 91), INVALID_VALUE,
+         spec="2.14.2"),
+    Case("lightiv_spot_cutoff_180", lambda GL: GL.glLightiv(GL.GL_LIGHT0, GL.GL_SPOT_CUTOFF, [180]), NO_ERROR,
+         spec="2.14.2"),
+    Case("lightiv_attenuation_int_max", lambda GL: GL.glLightiv(GL.GL_LIGHT0, GL.GL_LINEAR_ATTENUATION, [2 ** 31 - 1]),
+         NO_ERROR, spec="2.14.2"),
+    *[Case(f"{cmd}_shininess_{label}", call, error, spec="2.1.1, 2.14.2")
+      for label, value, error in (("nan", math.nan, NO_ERROR), ("inf", math.inf, INVALID_VALUE),
+                                  ("minus_inf", -math.inf, INVALID_VALUE), ("1e39", 1e39, INVALID_VALUE))
+      for cmd, call in (("materialf", lambda GL, v=value: GL.glMaterialf(GL.GL_FRONT, GL.GL_SHININESS, v)),
+                        ("materialfv", lambda GL, v=value: GL.glMaterialfv(GL.GL_BACK, GL.GL_SHININESS, [v])))],
+    Case("materialiv_shininess_129", lambda GL: GL.glMaterialiv(GL.GL_FRONT, GL.GL_SHININESS, [129]), INVALID_VALUE,
+         spec="2.14.2", queries=(_mat_q("GL_SHININESS"),)),
+    *[Case(f"{cmd}_{label}", call, error, spec="2.1.1, 3.3, 3.4")
+      for label, value, error in (("nan", math.nan, NO_ERROR), ("inf", math.inf, NO_ERROR), ("1e39", 1e39, NO_ERROR),
+                                  ("minus_inf", -math.inf, INVALID_VALUE), ("minus_zero", -0.0, INVALID_VALUE))
+      for cmd, call in (("point_size", lambda GL, v=value: GL.glPointSize(v)),
+                        ("line_width", lambda GL, v=value: GL.glLineWidth(v)))],
+    # -- glOrtho / glFrustum: tested on the GLfloats Mesa converts the arguments to
+    Case("ortho_both_minus_inf_as_float", lambda GL: GL.glOrtho(-1e39, -math.inf, -1, 1, -1, 1), INVALID_VALUE,
+         spec="2.11.2 (l = r as GLfloats)", queries=(_float_q("GL_MODELVIEW_MATRIX"),)),
+    Case("ortho_near_far_equal_as_float", lambda GL: GL.glOrtho(-1, 1, -1, 1, 0.0, 5e-324), INVALID_VALUE,
+         spec="2.11.2 (n = f as GLfloats)", queries=(_float_q("GL_MODELVIEW_MATRIX"),)),
+    Case("ortho_close_doubles_distinct_floats", lambda GL: GL.glOrtho(-1, 1, -1, 1, 1.0, 1.0 + 2 ** -20), NO_ERROR,
+         spec="2.11.2"),
+    Case("frustum_far_zero_as_float", lambda GL: GL.glFrustum(-1, 1, -1, 1, 1, 5e-324), INVALID_VALUE,
+         spec="2.11.2 (f > 0 as a GLfloat)", queries=(_float_q("GL_MODELVIEW_MATRIX"),)),
+    Case("frustum_left_right_overflow", lambda GL: GL.glFrustum(1e39, 2e39, -1, 1, 1, 2), INVALID_VALUE,
+         spec="2.11.2 (both inf as GLfloats)", queries=(_float_q("GL_MODELVIEW_MATRIX"),)),
+    Case("frustum_nan_near", lambda GL: GL.glFrustum(-1, 1, -1, 1, math.nan, 2), NO_ERROR, spec="2.1.1"),
+    # -- a query GL refuses returns PyOpenGL's zero-filled output array of the pname's size
+    *[Case(f"{fn}_{pname[3:].lower()}_inside_begin_end",
+           _begin_end(lambda GL, f=fn, p=pname: getattr(GL, f)(getattr(GL, p))), INVALID_OPERATION,
+           spec="2.6.3", compare_value=True,
+           setup=(lambda GL: GL.glClearColor(0.5, 0.5, 0.5, 0.5), lambda GL: GL.glEnable(GL.GL_LIGHTING)))
+      for fn in ("glGetFloatv", "glGetIntegerv", "glGetBooleanv", "glGetDoublev")
+      for pname in ("GL_COLOR_CLEAR_VALUE", "GL_MODELVIEW_MATRIX", "GL_DEPTH_RANGE", "GL_LIGHTING", "GL_MATRIX_MODE")],
+    *[Case(f"{fn}_{pname[3:].lower()}_{where}", call, error, spec="6.1.3", compare_value=True,
+           setup=(lambda GL: GL.glLightf(GL.GL_LIGHT0, GL.GL_SPOT_EXPONENT, 3.0),
+                  lambda GL: GL.glMaterialf(GL.GL_FRONT, GL.GL_SHININESS, 7.0)))
+      for fn, target, bad, pnames in (
+          ("glGetLightfv", "GL_LIGHT0", 0x4008, ("GL_AMBIENT", "GL_SPOT_EXPONENT", "GL_SPOT_DIRECTION")),
+          ("glGetLightiv", "GL_LIGHT0", 0x4008, ("GL_POSITION", "GL_SPOT_CUTOFF")),
+          ("glGetMaterialfv", "GL_FRONT", 0x0408, ("GL_DIFFUSE", "GL_SHININESS", "GL_COLOR_INDEXES")),
+          ("glGetMaterialiv", "GL_FRONT", 0x0408, ("GL_EMISSION", "GL_SHININESS")))
+      for pname in pnames
+      for where, call, error in (
+          ("inside_begin_end", _begin_end(lambda GL, f=fn, t=target, p=pname: getattr(GL, f)(getattr(GL, t), getattr(GL, p))),
+           INVALID_OPERATION),
+          ("bad_target", lambda GL, f=fn, t=bad, p=pname: getattr(GL, f)(t, getattr(GL, p)), INVALID_ENUM))],
+    Case("isenabled_inside_begin_end", _begin_end(lambda GL: bool(GL.glIsEnabled(GL.GL_LIGHTING))), INVALID_OPERATION,
+         spec="2.6.3", compare_value=True, setup=(lambda GL: GL.glEnable(GL.GL_LIGHTING),)),
     # -- glClear / glDrawArrays
     Case("clear_bad_bits", lambda GL: GL.glClear(0x00000001), INVALID_VALUE, spec="4.2.3"),
     Case("drawarrays_negative_count", lambda GL: GL.glDrawArrays(GL.GL_TRIANGLES, 0, -1), INVALID_VALUE,
@@ -387,3 +455,33 @@ def test_pyopengl_raises_for_every_error_case(pyopengl_raised: dict[str, Any]) -
                 assert got is None, f"{case.name}: {got}"
             else:
                 assert got is not None and got["err"] == _mesa_expected(case), f"{case.name}: {got}"
+
+
+def test_nan_and_inf_state_mesa_accepts_draws_without_crashing():
+    """Section 2.1.1: NaN / inf input gives unspecified results but must not crash. The values
+    the range checks let through (as Mesa's do) reach lighting, points, lines and projection."""
+    import softgl
+    from softgl import GL, GLUT
+
+    with softgl.Context(32, 32) as ctx:
+        GL.glEnable(GL.GL_LIGHTING)
+        GL.glEnable(GL.GL_LIGHT0)
+        for pname in ("GL_SPOT_CUTOFF", "GL_SPOT_EXPONENT", "GL_LINEAR_ATTENUATION", "GL_QUADRATIC_ATTENUATION"):
+            GL.glLightf(GL.GL_LIGHT0, getattr(GL, pname), math.nan)
+        GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, [0.0, 0.0, 1.0, 1.0])
+        GL.glLightf(GL.GL_LIGHT0, GL.GL_CONSTANT_ATTENUATION, math.inf)
+        GL.glMaterialf(GL.GL_FRONT, GL.GL_SHININESS, math.nan)
+        for size in (math.nan, math.inf):
+            GL.glPointSize(size)
+            GL.glLineWidth(size)
+            GLUT.glutSolidSphere(0.5, 8, 8)
+            for mode in (GL.GL_POINTS, GL.GL_LINES):
+                GL.glBegin(mode)
+                GL.glVertex2f(0.0, 0.0)
+                GL.glVertex2f(0.5, 0.5)
+                GL.glEnd()
+        GL.glFrustum(-1, 1, -1, 1, math.nan, 2)
+        GLUT.glutSolidSphere(0.5, 8, 8)
+        GL.glFinish()
+        assert GL.glGetError() == NO_ERROR
+        assert np.asarray(ctx.image()).shape == (32, 32, 3)

@@ -11,7 +11,8 @@ import numpy as np
 
 from ..state import defaults as D
 from .convert import float_to_int, float_to_int_color
-from .core import command, invalid_enum
+from . import core
+from .core import Signal, command, invalid_enum
 from .enums import CONSTANTS as C
 from .gl_lighting import COLOR_MATERIAL_MODES, FACES, SHADE_MODELS
 from .gl_matrix import MATRIX_MODES
@@ -168,19 +169,32 @@ def _shape(values: np.ndarray, kind: str):
     return values[0] if values.size == 1 else values
 
 
-@command(error_result=None)
+def _zeros(dtype):
+    """What PyOpenGL returns when GL refuses the query (between glBegin and glEnd, say): its
+    output array of the pname's size, zero-filled (None for a pname softgl does not know:
+    PyOpenGL raises KeyError for one it does not know)."""
+    def result(args):
+        try:
+            values, kind = _query(core.current(), args[0])
+        except (Signal, IndexError):
+            return None
+        return _shape(np.zeros(values.size, dtype), kind)
+    return result
+
+
+@command(error_result=_zeros(np.float64))
 def glGetDoublev(ctx, pname, params=None):
     values, kind = _query(ctx, pname)
     return _shape(values.astype(np.float64), kind)
 
 
-@command(error_result=None)
+@command(error_result=_zeros(np.float32))
 def glGetFloatv(ctx, pname, params=None):
     values, kind = _query(ctx, pname)
     return _shape(values.astype(np.float32), kind)
 
 
-@command(error_result=None)
+@command(error_result=_zeros(np.int32))
 def glGetIntegerv(ctx, pname, params=None):
     values, kind = _query(ctx, pname)
     if kind in ("color", "color_double"):
@@ -190,7 +204,7 @@ def glGetIntegerv(ctx, pname, params=None):
     return _shape(ints, kind)
 
 
-@command(error_result=None)
+@command(error_result=_zeros(np.uint8))
 def glGetBooleanv(ctx, pname, params=None):
     values, kind = _query(ctx, pname)
     return _shape((values != 0.0).astype(np.uint8), kind)

@@ -35,20 +35,27 @@ SPECULAR_MODELS = table(HALF_VECTOR_SOFTGL="half_vector", REFLECTION_SOFTGL="ref
 GL_SHININESS = int(C["GL_SHININESS"])
 
 
+def _glfloats(values: np.ndarray) -> np.ndarray:
+    """The values as the GLfloats GL keeps (and range-checks): 1e39 is inf, 5e-324 is 0."""
+    with np.errstate(over="ignore"):
+        return np.asarray(values, np.float64).astype(np.float32).astype(np.float64)
+
+
 def _check_scalar_light_param(name: str, value: float) -> float:
-    # Section 2.14.1 / the glLight errors: ranges of the scalar parameters.
-    if not np.isfinite(value) and name != "spot_cutoff":
-        raise invalid_value(f"{name} must be finite")
-    if name == "spot_exponent" and not 0.0 <= value <= D.MAX_SPOT_EXPONENT:
+    # Section 2.14.2: ranges of the scalar parameters, tested as Mesa tests them (value < low
+    # or value > high), so NaN passes and an infinite attenuation too: section 2.1.1 leaves
+    # NaN and inf input unspecified, and softgl copies Mesa (docs/CONFORMANCE.md).
+    if name == "spot_exponent" and (value < 0.0 or value > D.MAX_SPOT_EXPONENT):
         raise invalid_value("GL_SPOT_EXPONENT must be in [0, 128]")
-    if name == "spot_cutoff" and not (0.0 <= value <= 90.0 or value == 180.0):
+    if name == "spot_cutoff" and (value < 0.0 or value > 90.0) and value != 180.0:
         raise invalid_value("GL_SPOT_CUTOFF must be in [0, 90] or 180")
-    if name.endswith("_attenuation") and not value >= 0.0:
+    if name.endswith("_attenuation") and value < 0.0:
         raise invalid_value("attenuation factors must be non-negative")
     return float(value)
 
 
 def _set_light(ctx, light, pname, values: np.ndarray, scalar_only: bool) -> None:
+    values = _glfloats(values)
     index = lookup(LIGHTS, light, "light must be GL_LIGHT0..GL_LIGHT7")
     target = ctx.state.lights[index]
     pname = int(pname) if isinstance(pname, (int, np.integer)) else pname
@@ -120,13 +127,30 @@ def _result(values: np.ndarray, dtype):
     return out[0] if out.size == 1 else out
 
 
-@command(error_result=None)
+def _zeros(sizes: dict, dtype):
+    """What PyOpenGL returns when GL refuses a glGetLight / glGetMaterial (a bad light or face,
+    between glBegin and glEnd): its zero-filled output of the pname's size (None for a pname
+    softgl does not know: PyOpenGL raises KeyError for one it does not know)."""
+    def result(args):
+        try:
+            return _result(np.zeros(sizes[int(args[1])]), dtype)
+        except (KeyError, IndexError, TypeError):
+            return None
+    return result
+
+
+_LIGHT_SIZES = {**{p: 3 if n == "spot_direction" else 4 for p, n in LIGHT_VECTOR_PARAMS.items()},
+                **{p: 1 for p in LIGHT_SCALAR_PARAMS}}
+_MATERIAL_SIZES = {p: {"shininess": 1, "color_indexes": 3}.get(n, 4) for p, n in MATERIAL_GET_PARAMS.items()}
+
+
+@command(error_result=_zeros(_LIGHT_SIZES, np.float32))
 def glGetLightfv(ctx, light, pname, params=None):
     values, _ = _get_light(ctx, light, pname)
     return _result(values, np.float32)
 
 
-@command(error_result=None)
+@command(error_result=_zeros(_LIGHT_SIZES, np.int32))
 def glGetLightiv(ctx, light, pname, params=None):
     values, name = _get_light(ctx, light, pname)
     if name in LIGHT_COLORS:
@@ -197,11 +221,12 @@ def _tracked_by_color_material(ctx, material, name: str) -> bool:
 
 
 def _set_material(ctx, face, pname, values: np.ndarray, scalar_only: bool) -> None:
+    values = _glfloats(values)
     face = lookup(FACES, face, "face must be GL_FRONT, GL_BACK or GL_FRONT_AND_BACK")
     p = int(pname) if isinstance(pname, (int, np.integer)) else -1
     if p == GL_SHININESS:
         shininess = float(values[0])
-        if not 0.0 <= shininess <= D.MAX_SHININESS:
+        if shininess < 0.0 or shininess > D.MAX_SHININESS:   # as Mesa: NaN passes (see above)
             raise invalid_value("GL_SHININESS must be in [0, 128]")
         names, value = ("shininess",), shininess
     elif scalar_only or p not in MATERIAL_VECTOR_PARAMS:
@@ -256,13 +281,13 @@ def _get_material(ctx, face, pname):
     return np.atleast_1d(np.asarray(value, dtype=np.float64)), name
 
 
-@command(error_result=None)
+@command(error_result=_zeros(_MATERIAL_SIZES, np.float32))
 def glGetMaterialfv(ctx, face, pname, params=None):
     values, _ = _get_material(ctx, face, pname)
     return _result(values, np.float32)
 
 
-@command(error_result=None)
+@command(error_result=_zeros(_MATERIAL_SIZES, np.int32))
 def glGetMaterialiv(ctx, face, pname, params=None):
     values, name = _get_material(ctx, face, pname)
     if name in ("ambient", "diffuse", "specular", "emission"):

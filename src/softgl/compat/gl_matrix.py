@@ -87,8 +87,9 @@ def glPopMatrix(ctx):
 
 
 def _f32(*values):
-    # The f variants take GLfloat arguments: round through float32 as C would.
-    return np.array(values, np.float64).astype(np.float32).tolist()
+    # The values as GLfloats: round through float32 as C would (1e39 is inf).
+    with np.errstate(over="ignore"):
+        return np.array(values, np.float64).astype(np.float32).tolist()
 
 
 @command
@@ -124,8 +125,11 @@ def glRotated(ctx, angle, x, y, z):
 @command
 def glFrustum(ctx, left, right, bottom, top, near, far):
     l, r, b, t, n, f = map(float, (left, right, bottom, top, near, far))
-    # Section 2.11.2: n, f must be positive, and no side may have zero extent.
-    if n <= 0.0 or f <= 0.0 or l == r or b == t or n == f:
+    # Section 2.11.2: n, f must be positive, and no side may have zero extent. Tested on the
+    # GLfloats Mesa converts the arguments to (far = 5e-324 is 0; section 2.1.1 leaves GL's
+    # internal representation to the implementation); the matrix itself is computed in double.
+    fl, fr, fb, ft, fn, ff = _f32(l, r, b, t, n, f)
+    if fn <= 0.0 or ff <= 0.0 or fl == fr or fb == ft or fn == ff:
         raise invalid_value("glFrustum needs near, far > 0, left != right, bottom != top, near != far")
     ctx.state.current_matrix_stack.multiply(matrices.frustum(l, r, b, t, n, f))
 
@@ -133,7 +137,9 @@ def glFrustum(ctx, left, right, bottom, top, near, far):
 @command
 def glOrtho(ctx, left, right, bottom, top, near, far):
     l, r, b, t, n, f = map(float, (left, right, bottom, top, near, far))
-    if l == r or b == t or n == f:
+    # As glFrustum: -1e39 and -inf are the same GLfloat, so glOrtho(-1e39, -inf, ...) is an error.
+    fl, fr, fb, ft, fn, ff = _f32(l, r, b, t, n, f)
+    if fl == fr or fb == ft or fn == ff:
         raise invalid_value("glOrtho needs left != right, bottom != top, near != far")
     ctx.state.current_matrix_stack.multiply(matrices.ortho(l, r, b, t, n, f))
 

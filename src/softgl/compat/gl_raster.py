@@ -140,10 +140,11 @@ def glPolygonMode(ctx, face, mode):
 
 
 def _positive_glfloat(value, what: str) -> float:
-    """value as the GLfloat GL receives, which must be > 0 (5e-324 is 0 as a GLfloat)."""
+    """value as the GLfloat GL receives, which must be > 0 (5e-324 is 0 as a GLfloat). Tested
+    as Mesa tests it (size <= 0), so NaN passes: section 2.1.1 leaves NaN unspecified."""
     with np.errstate(over="ignore"):
         size = float(np.float32(float(value)))
-    if not size > 0.0:
+    if size <= 0.0:
         raise invalid_value(f"{what} must be positive")
     return size
 
