@@ -5,6 +5,7 @@ display, the one-line errors, the windowed mode."""
 from __future__ import annotations
 
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -46,10 +47,10 @@ def test_frames_match_real_pygame(case: Case, references: dict, tmp_path: Path) 
     assert differing <= case.max_differing  # pixels differing at all, over every frame (as measured)
 
 
-def _cli(args: list[str], cwd: Path, env: dict[str, str]) -> subprocess.CompletedProcess:
+def _cli(args: list[str], cwd: Path, env: dict[str, str], stdin: str = "") -> subprocess.CompletedProcess:
     code = "import sys, softgl.commands.run; from softgl.cli import main; sys.exit(main())"
     return subprocess.run([sys.executable, "-c", code, "run", *args], cwd=cwd, env=env, capture_output=True,
-                          text=True, timeout=300)
+                          text=True, timeout=300, input=stdin)
 
 
 def test_headless_needs_no_display(tmp_path: Path) -> None:
@@ -131,3 +132,46 @@ def test_raw_glx_through_ctypes_gets_one_line(tmp_path: Path) -> None:
         run_program(RunOptions(prog, out=tmp_path / "f"))
     assert info.value.message.startswith("libGL.so.1 loaded through ctypes (raw GLX/EGL/WGL) is not supported by "
                                          "softgl run")
+
+
+def _window_screenshot(display: str, window: str) -> np.ndarray:
+    """The on-screen pixels of X window ``window`` (xdotool's geometry, PIL's X grab)."""
+    found = subprocess.run(["xdotool", "getwindowgeometry", "--shell", window],
+                           env=dict(os.environ, DISPLAY=display), capture_output=True, text=True, timeout=30)
+    geometry = dict(line.split("=", 1) for line in found.stdout.split() if "=" in line)
+    x, y, w, h = (int(geometry[k]) for k in ("X", "Y", "WIDTH", "HEIGHT"))
+    from PIL import ImageGrab
+
+    return np.asarray(ImageGrab.grab(bbox=(x, y, x + w, y + h), xdisplay=display).convert("RGB"))
+
+
+def test_window_shows_the_headless_frame(xvfb_display: str, tmp_path: Path) -> None:
+    """With a display and no --headless: an ordinary pygame window whose pixels, grabbed from
+    the X server, are the frame the headless run writes."""
+    if shutil.which("xdotool") is None:
+        pytest.fail("xdotool is not installed (Debian package xdotool)") if os.environ.get("CI") else \
+            pytest.skip("xdotool is not installed (Debian package xdotool)")
+    program = str(PROGRAMS / "pygame" / "shown.py")
+    env = {k: v for k, v in os.environ.items() if not k.startswith("SOFTGL_")}
+    env.update(DISPLAY=xvfb_display, SDL_AUDIODRIVER="dummy", PYGAME_HIDE_SUPPORT_PROMPT="1")
+    code = "import sys, softgl.commands.run; from softgl.cli import main; sys.exit(main())"
+    proc = subprocess.Popen([sys.executable, "-c", code, "run", program], cwd=tmp_path, env=env, text=True,
+                            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    try:
+        said, window = proc.stdout.readline().split()
+        assert said == "shown"
+        shot = _window_screenshot(xvfb_display, window)
+        proc.stdin.write("\n")
+        proc.stdin.flush()
+        assert proc.wait(timeout=60) == 0, proc.stderr.read()
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert not (tmp_path / "frames").exists()  # a window, no files
+    headless = _cli(["--headless", program], tmp_path, env, stdin="\n")
+    assert headless.returncode == 0, headless.stderr
+    with Image.open(tmp_path / "frames" / "frame_0001.png") as im:
+        frame = np.asarray(im.convert("RGB"))
+    assert shot.shape == frame.shape
+    assert (shot != frame).any(axis=-1).sum() == 0
