@@ -21,6 +21,8 @@ from typing import Optional
 
 import numpy as np
 
+from .compat.convert import c_arguments
+
 __all__ = [
     "gluPerspective",
     "gluLookAt",
@@ -70,19 +72,23 @@ def perspective_matrix(fovy: float, aspect: float, zNear: float, zFar: float) ->
     sin(fovy/2) == 0, or aspect == 0).
     """
     # libGLU project.c: computed in double, cot(fovy/2) from cos/sin, then glMultMatrixd.
-    radians = float(fovy) / 2 * _GLU_PI / 180
-    delta_z = float(zFar) - float(zNear)
-    sine = math.sin(radians)
-    if delta_z == 0 or sine == 0 or aspect == 0:
-        return None
-    cotangent = math.cos(radians) / sine
-    m = np.eye(4, dtype=np.float64)
-    m[0, 0] = cotangent / float(aspect)
-    m[1, 1] = cotangent
-    m[2, 2] = -(float(zFar) + float(zNear)) / delta_z
-    m[2, 3] = -1.0
-    m[3, 2] = -2 * float(zNear) * float(zFar) / delta_z
-    m[3, 3] = 0.0
+    # As C's double arithmetic: an infinite fovy gives sin = NaN and a NaN matrix (libGLU
+    # multiplies it on), never Python's "math domain error"; arguments as ctypes takes them.
+    fovy, aspect, zNear, zFar = (np.float64(v) for v in c_arguments("dddd", (fovy, aspect, zNear, zFar)))
+    with np.errstate(all="ignore"):
+        radians = fovy / 2 * _GLU_PI / 180
+        delta_z = zFar - zNear
+        sine = np.sin(radians)
+        if delta_z == 0 or sine == 0 or aspect == 0:
+            return None
+        cotangent = np.cos(radians) / sine
+        m = np.eye(4, dtype=np.float64)
+        m[0, 0] = cotangent / aspect
+        m[1, 1] = cotangent
+        m[2, 2] = -(zFar + zNear) / delta_z
+        m[2, 3] = -1.0
+        m[3, 2] = -2 * zNear * zFar / delta_z
+        m[3, 3] = 0.0
     return m
 
 
@@ -94,7 +100,8 @@ def _normalize_f32(v: tuple) -> tuple:
     r = np.float32(math.sqrt(float(s)))
     if r == 0.0:
         return v
-    return v[0] / r, v[1] / r, v[2] / r
+    with np.errstate(all="ignore"):   # an infinite eye gives NaN, as in C
+        return v[0] / r, v[1] / r, v[2] / r
 
 
 def _cross_f32(a: tuple, b: tuple) -> tuple:

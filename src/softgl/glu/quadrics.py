@@ -36,6 +36,8 @@ from typing import Callable, Optional
 
 import numpy as np
 
+from ..compat.convert import c_arguments
+
 __all__ = [
     "GLUquadric",
     "GLUQuadric",
@@ -600,6 +602,15 @@ def _gl() -> ModuleType:
     return GL
 
 
+def _quadric(quad, name: str, codes: str = "", args: tuple = ()):
+    """The quadric and arguments of a glu* quadric call, checked as PyOpenGL's ctypes checks
+    them (ArgumentError for a wrong type). A quadric that is not one (None: libGLU through
+    PyOpenGL dereferences NULL and crashes) is a TypeError, one line."""
+    if not isinstance(quad, GLUquadric):
+        raise TypeError(f"{name}: quad must be a quadric from gluNewQuadric(), got {type(quad).__name__}")
+    return c_arguments("p" + codes, (quad, *args))[1:]
+
+
 def _draw(quad: GLUquadric, prims: Optional[list[Primitive]], gl: Optional[ModuleType]) -> None:
     if prims is None:
         _error(quad, GLU_INVALID_VALUE)
@@ -618,6 +629,7 @@ def gluDeleteQuadric(quad: GLUquadric) -> None:
 
 def gluQuadricNormals(quad: GLUquadric, normal: int) -> None:
     """GLU_NONE, GLU_FLAT or GLU_SMOOTH; any other value reports GLU_INVALID_ENUM."""
+    normal, = _quadric(quad, "gluQuadricNormals", "e", (normal,))
     if int(normal) not in (GLU_SMOOTH, GLU_FLAT, GLU_NONE):
         _error(quad, GLU_INVALID_ENUM)
         return
@@ -626,6 +638,7 @@ def gluQuadricNormals(quad: GLUquadric, normal: int) -> None:
 
 def gluQuadricDrawStyle(quad: GLUquadric, draw: int) -> None:
     """GLU_FILL, GLU_LINE, GLU_SILHOUETTE or GLU_POINT; else GLU_INVALID_ENUM."""
+    draw, = _quadric(quad, "gluQuadricDrawStyle", "e", (draw,))
     if int(draw) not in (GLU_POINT, GLU_LINE, GLU_FILL, GLU_SILHOUETTE):
         _error(quad, GLU_INVALID_ENUM)
         return
@@ -634,6 +647,7 @@ def gluQuadricDrawStyle(quad: GLUquadric, draw: int) -> None:
 
 def gluQuadricOrientation(quad: GLUquadric, orientation: int) -> None:
     """GLU_OUTSIDE or GLU_INSIDE; else GLU_INVALID_ENUM."""
+    orientation, = _quadric(quad, "gluQuadricOrientation", "e", (orientation,))
     if int(orientation) not in (GLU_OUTSIDE, GLU_INSIDE):
         _error(quad, GLU_INVALID_ENUM)
         return
@@ -659,6 +673,7 @@ def gluQuadricCallback(quadric: GLUquadric, which: int = GLU_ERROR,
 def gluSphere(quad: GLUquadric, radius: float, slices: int, stacks: int,
               _gl_module: Optional[ModuleType] = None) -> None:
     """Draw a sphere of ``radius`` about the origin (poles on the z axis), as libGLU."""
+    radius, slices, stacks = _quadric(quad, "gluSphere", "dii", (radius, slices, stacks))
     _draw(quad, sphere_primitives(quad, radius, slices, stacks), _gl_module)
 
 
@@ -666,12 +681,14 @@ def gluCylinder(quad: GLUquadric, base: float, top: float, height: float, slices
                 stacks: int, _gl_module: Optional[ModuleType] = None) -> None:
     """Draw a cylinder (or cone) along +z from z = 0 (radius ``base``) to z = ``height``
     (radius ``top``), without end caps, as libGLU."""
+    base, top, height, slices, stacks = _quadric(quad, "gluCylinder", "dddii", (base, top, height, slices, stacks))
     _draw(quad, cylinder_primitives(quad, base, top, height, slices, stacks), _gl_module)
 
 
 def gluDisk(quad: GLUquadric, inner: float, outer: float, slices: int, loops: int,
             _gl_module: Optional[ModuleType] = None) -> None:
     """Draw a disk (annulus) in z = 0, as libGLU (gluPartialDisk from 0 sweeping 360)."""
+    _quadric(quad, "gluDisk")
     gluPartialDisk(quad, inner, outer, slices, loops, 0.0, 360.0, _gl_module)
 
 
@@ -679,4 +696,6 @@ def gluPartialDisk(quad: GLUquadric, inner: float, outer: float, slices: int, lo
                    start: float, sweep: float, _gl_module: Optional[ModuleType] = None) -> None:
     """Draw a disk sector in z = 0 from ``start`` degrees (measured from +y towards +x)
     sweeping ``sweep`` degrees, as libGLU."""
+    inner, outer, slices, loops, start, sweep = _quadric(quad, "gluPartialDisk", "ddiidd",
+                                                         (inner, outer, slices, loops, start, sweep))
     _draw(quad, partial_disk_primitives(quad, inner, outer, slices, loops, start, sweep), _gl_module)
