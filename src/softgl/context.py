@@ -2,6 +2,8 @@
 state."""
 from __future__ import annotations
 
+import operator
+
 import numpy as np
 
 from .compat import core
@@ -139,10 +141,12 @@ def _flag(name: str, value) -> bool:
 
 
 def _size(width, height) -> tuple[int, int]:
+    # Integers only, as ctypes takes a C int (glutInitWindowSize(10.7, 10.2) is an ArgumentError
+    # in PyOpenGL): 10.7 is no longer silently 10, inf no OverflowError.
     try:
-        w, h = int(width), int(height)
-    except (TypeError, ValueError):
-        raise ValueError(f"softgl.Context: width and height must be integers, got {width!r} x {height!r}") from None
+        w, h = operator.index(width), operator.index(height)
+    except TypeError:
+        raise TypeError(f"softgl.Context: width and height must be integers, got {width!r} x {height!r}") from None
     if w <= 0 or h <= 0 or w > 16384 or h > 16384:
         raise ValueError(f"softgl.Context: size must be between 1 and 16384 pixels, got {w} x {h}")
     return w, h

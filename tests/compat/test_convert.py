@@ -205,3 +205,15 @@ def test_client_array_from_a_pointer_is_one_clear_type_error():
                 GL.glVertexPointer(3, GL.GL_FLOAT, 0, pointer)
             assert "\n" not in str(info.value)
         assert GL.glGetIntegerv(GL.GL_VERTEX_ARRAY_SIZE) == 4   # the call changed nothing
+
+
+@pytest.mark.parametrize("size", [(10.7, 10.2), (math.inf, 5), (5, math.nan), ("8", 8), (None, 8)])
+def test_context_size_must_be_integers(size):
+    """As ctypes refuses a float for a C int (PyOpenGL's glutInitWindowSize(10.7, 10.2) is an
+    ArgumentError): TypeError in one line; was 10 x 10 silently, and OverflowError for inf."""
+    import softgl
+
+    with pytest.raises(TypeError, match="width and height must be integers") as info:
+        softgl.Context(*size)
+    assert "\n" not in str(info.value)
+    assert softgl.Context(np.int64(6), True).width == 6   # integers of any kind are integers
