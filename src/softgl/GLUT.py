@@ -3,6 +3,11 @@ constant values, running headless on :class:`softgl.Context` framebuffers.
 
 Headless main loop
 ------------------
+The frame limit, where frames go, the clock and the input queue belong to the current
+GLUT session (:mod:`softgl.glut.session`, its public API); ``glutInit`` creates it from
+the ``SOFTGL_*`` environment variables below unless one was installed first
+(``softgl run``, ``softgl tutorial`` and ``softgl view`` install theirs).
+
 ``glutMainLoop()`` runs freeglut's event order without a display: per iteration
 it delivers, for every window, pending reshape (the registered callback, or
 freeglut's default ``glViewport(0, 0, w, h)``) and visibility/window-status
@@ -47,7 +52,7 @@ at ``glutSwapBuffers`` (double-buffered) or ``glFlush`` (single-buffered), the
 clock is the wall clock unless ``SOFTGL_CLOCK`` says otherwise, and neither
 ``SOFTGL_FRAMES`` nor ``SOFTGL_OUT`` applies.  glutGetModifiers answers inside
 input callbacks as freeglut (and warns outside them).  ``softgl tutorial`` and
-``softgl.cli.run_headless`` set ``SOFTGL_HEADLESS=1``: they always render to files.
+``softgl.cli.run_headless`` install a headless session: they always render to files.
 
 Layout
 ------
@@ -144,8 +149,8 @@ _PRIVATE: dict[types.ModuleType, tuple[str, ...]] = {
     _callbacks_mod: ("_menu", "_queue_event"),
     _queries_mod: ("_WINDOW_QUERIES", "_window_query"),
     _shapes_mod: ("_shape", "_shapes"),
-    _loop_mod: ("_MAX_ITERATIONS_WITHOUT_FRAME", "_call_window", "_display", "_env_float", "_env_int", "_iterate",
-                "_last_frames", "_on_context_flush", "_on_gl_flush", "_pending", "_present", "_run"),
+    _loop_mod: ("_MAX_ITERATIONS_WITHOUT_FRAME", "_call_window", "_display", "_iterate", "_on_context_flush",
+                "_on_gl_flush", "_pending", "_present", "_run"),
     _stubs_mod: ("_NOT_IMPLEMENTED",),
 }
 _OWNER: dict[str, types.ModuleType] = {name: mod for mod, names in _PRIVATE.items() for name in names}

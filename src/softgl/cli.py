@@ -99,27 +99,25 @@ def run_headless(program: Path, frames: int = 1) -> list[Path]:
     """Run a GLUT program file headless as ``__main__`` until ``frames`` frames are
     presented; returns the frame PNGs written (in a fresh temporary directory that
     the caller owns)."""
-    from softgl import GLUT
-    from softgl.glut import loop
-    from softgl.runner.run import temporary_environ
+    from softgl.glut import session
 
     out_dir = Path(tempfile.mkdtemp(prefix="softgl-frames-"))
-    GLUT._reset()
+    # headless on a desktop too: the program renders to files instead of opening a window
+    run = session.Session(frame_limit=frames, clock="virtual", sink=session.DirectorySink(out_dir), headless=True)
+    session.reset()
+    session.install(run)
     saved_argv = sys.argv
     sys.argv = [str(program)]
     try:
-        # SOFTGL_HEADLESS: on a desktop too, the program renders to files instead of opening a window
-        with temporary_environ({"SOFTGL_FRAMES": str(frames), "SOFTGL_OUT": str(out_dir),
-                                "SOFTGL_CLOCK": "virtual", "SOFTGL_HEADLESS": "1"}):
-            try:
-                runpy.run_path(str(program), run_name="__main__")
-            except SystemExit as exc:
-                if exc.code not in (None, 0):
-                    raise RuntimeError(f"{program.name} exited with status {exc.code}") from None
-        return loop._last_frames()  # the frames written, in order
+        try:
+            runpy.run_path(str(program), run_name="__main__")
+        except SystemExit as exc:
+            if exc.code not in (None, 0):
+                raise RuntimeError(f"{program.name} exited with status {exc.code}") from None
+        return run.frames  # the frames written, in order
     finally:
         sys.argv = saved_argv
-        GLUT._reset()
+        session.reset()
 
 
 def _save_as(frame: Path, out: Path) -> None:
@@ -202,10 +200,14 @@ def _run_view(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         viewer.get_scene(args.scene, args.material)
     except KeyError as exc:
         parser.error(str(exc.args[0]))
+    from softgl.glut import session
+
     width, height = args.size
+    # SOFTGL_HEADLESS=1 (read here, by the command line): no window, so no viewer
+    headless = os.environ.get("SOFTGL_HEADLESS", "") not in ("", "0")
     try:
         viewer.run(args.scene, width, height, material=args.material, spin=args.spin,
-                   print_status=args.print_status)
+                   print_status=args.print_status, session=session.Session(frame_limit=None, headless=headless))
     except viewer.NoDisplayError as exc:
         print(f"{parser.prog}: error: {exc}", file=sys.stderr)
         return 1

@@ -18,6 +18,7 @@ from conformance._requires import unavailable
 from conformance.softgl_side import require_softgl
 
 import softgl.GLUT as G
+from softgl.glut import session as glut_session
 
 
 @pytest.fixture(autouse=True)
@@ -28,9 +29,9 @@ def fresh_glut(tmp_path, monkeypatch):
     monkeypatch.delenv("SOFTGL_FRAMES", raising=False)
     monkeypatch.delenv("SOFTGL_CLOCK", raising=False)
     monkeypatch.delenv("SOFTGL_FRAME_MS", raising=False)
-    G._reset()
+    glut_session.reset()
     yield
-    G._reset()
+    glut_session.reset()
 
 
 def _pyopengl_glut() -> dict:
@@ -108,7 +109,7 @@ def test_glutInit_removes_freeglut_options_and_applies_geometry():
 def test_glutInit_raw_count_form():
     with pytest.raises(ValueError):
         G.glutInit(3, "a", "b")
-    G._reset()
+    glut_session.reset()
     assert G.glutInit(2, "a", b"b") == [b"a", b"b"]
 
 
@@ -185,7 +186,7 @@ def test_callback_order_reshape_visibility_timers_display_idle():
     G.glutTimerFunc(0, timer, 1)
     G.glutTimerFunc(0, timer, 2)
     G.glutIdleFunc(idle)
-    os.environ["SOFTGL_FRAMES"] = "10"
+    glut_session.current().frame_limit = 10
     G.glutMainLoop()
     # the order freeglut 3 produces for this program under Xvfb (see test_order_matches_freeglut)
     assert log == [("reshape", 64, 48), ("visibility", G.GLUT_VISIBLE), ("timer", 1), ("timer", 2), "display", "idle", "display", ("timer", 3)]
@@ -219,9 +220,9 @@ def _colour_frames(n_frames, mode):
 
     G.glutDisplayFunc(display)
     G.glutIdleFunc(G.glutPostRedisplay)
-    os.environ["SOFTGL_FRAMES"] = str(n_frames)
+    glut_session.current().frame_limit = n_frames
     G.glutMainLoop()
-    return count[0], G._last_frames()
+    return count[0], glut_session.current().frames
 
 
 @pytest.mark.parametrize("mode", [G.GLUT_DOUBLE | G.GLUT_RGB, G.GLUT_SINGLE | G.GLUT_RGB])
@@ -243,19 +244,19 @@ def test_single_buffered_swap_presents_once():
     _window(8, 6, G.GLUT_SINGLE | G.GLUT_RGB)
     G.glutDisplayFunc(G.glutSwapBuffers)  # glFlush inside: one frame, not two
     G.glutIdleFunc(G.glutPostRedisplay)
-    os.environ["SOFTGL_FRAMES"] = "2"
+    glut_session.current().frame_limit = 2
     G.glutMainLoop()
-    assert [p.name for p in G._last_frames()] == ["frame_0001.png", "frame_0002.png"]
+    assert [p.name for p in glut_session.current().frames] == ["frame_0001.png", "frame_0002.png"]
 
 
 def test_stops_when_nothing_is_pending():
     _window()
     calls = []
     G.glutDisplayFunc(lambda: (calls.append(1), G.glutSwapBuffers()))
-    os.environ["SOFTGL_FRAMES"] = "5"
+    glut_session.current().frame_limit = 5
     t0 = time.monotonic()
     G.glutMainLoop()
-    assert calls == [1] and len(G._last_frames()) == 1
+    assert calls == [1] and len(glut_session.current().frames) == 1
     assert time.monotonic() - t0 < 5
 
 
@@ -268,9 +269,9 @@ def test_system_exit_leaves_the_loop_cleanly():
 
     G.glutDisplayFunc(display)
     G.glutIdleFunc(G.glutPostRedisplay)
-    os.environ["SOFTGL_FRAMES"] = "5"
+    glut_session.current().frame_limit = 5
     G.glutMainLoop()  # returns, does not raise
-    assert len(G._last_frames()) == 1
+    assert len(glut_session.current().frames) == 1
     assert not G._state.in_loop
 
 
@@ -280,8 +281,8 @@ def test_keyboard_event_delivered_with_bytes_key():
     G.glutDisplayFunc(G.glutSwapBuffers)
     G.glutKeyboardFunc(lambda k, x, y: (keys.append((k, x, y)), G.glutLeaveMainLoop()))
     G.glutIdleFunc(lambda: None)
-    os.environ["SOFTGL_FRAMES"] = "100"
-    G._queue_event(wid, "Keyboard", b"q", 3, 4)
+    glut_session.current().frame_limit = 100
+    glut_session.current().queue_event(wid, "Keyboard", b"q", 3, 4)
     G.glutMainLoop()
     assert keys == [(b"q", 3, 4)]
 
@@ -308,7 +309,7 @@ def test_idle_that_never_presents_is_bounded(monkeypatch):
         n[0] += 1
 
     G.glutIdleFunc(idle)
-    os.environ["SOFTGL_FRAMES"] = "2"
+    glut_session.current().frame_limit = 2
     G.glutMainLoop()
     assert n[0] == 1 + 500  # once in the iteration that presented frame 1, then 500 presenting nothing
 
@@ -319,7 +320,7 @@ def test_timers_fire_in_time_order_with_values_virtual_clock():
     G.glutDisplayFunc(G.glutSwapBuffers)
     for ms, v in [(300, 30), (100, 10), (200, 20), (100, 11), (1000, 99)]:
         G.glutTimerFunc(ms, lambda v: fired.append((v, G.glutGet(G.GLUT_ELAPSED_TIME))), v)
-    os.environ["SOFTGL_FRAMES"] = "100"  # only one frame is ever posted: the loop ends when the timers run out
+    glut_session.current().frame_limit = 100  # only one frame is ever posted: the loop ends when the timers run out
     t0 = time.monotonic()
     G.glutMainLoop()
     # ties keep registration order; the virtual clock jumps to each due time without sleeping
@@ -337,7 +338,7 @@ def test_elapsed_time_monotonic_and_frame_paced_virtual():
 
     G.glutDisplayFunc(display)
     G.glutIdleFunc(G.glutPostRedisplay)
-    os.environ["SOFTGL_FRAMES"] = "4"
+    glut_session.current().frame_limit = 4
     G.glutMainLoop()
     # SOFTGL_FRAME_MS defaults to 1000/60 ms per presented frame
     assert stamps == [0, 16, 33, 50]
@@ -354,7 +355,7 @@ def test_elapsed_time_monotonic_real_clock(monkeypatch):
         if v < 3:
             G.glutTimerFunc(20, timer, v + 1)
 
-    os.environ["SOFTGL_FRAMES"] = "100"
+    glut_session.current().frame_limit = 100
     t0 = time.monotonic()
     G.glutTimerFunc(20, timer, 1)
     G.glutMainLoop()
@@ -439,7 +440,7 @@ def test_order_matches_freeglut():
     import contextlib
     import io
 
-    os.environ["SOFTGL_FRAMES"] = "10"
+    glut_session.current().frame_limit = 10
     buf = io.StringIO()
     with contextlib.redirect_stdout(buf):
         exec(_ORDER_PROGRAM.format(pkg="softgl"), {"__name__": "order_program"})
@@ -451,10 +452,10 @@ def test_main_loop_event_numbers_frames_on_and_ends_the_program():
     _window()
     G.glutDisplayFunc(G.glutSwapBuffers)
     G.glutIdleFunc(G.glutPostRedisplay)
-    os.environ["SOFTGL_FRAMES"] = "3"
+    glut_session.current().frame_limit = 3
     calls = 0
     with pytest.raises(SystemExit) as exc:
         for calls in range(1, 100):  # the program's own endless loop
             G.glutMainLoopEvent()
     assert exc.value.code == 0 and calls == 3
-    assert [p.name for p in G._last_frames()] == ["frame_0001.png", "frame_0002.png", "frame_0003.png"]
+    assert [p.name for p in glut_session.current().frames] == ["frame_0001.png", "frame_0002.png", "frame_0003.png"]

@@ -16,6 +16,7 @@ import pytest
 from softgl.glut import window as W
 
 import softgl.GLUT as G
+from softgl.glut import session as glut_session
 
 # --------------------------------------------------------------------------- translation (no display needed)
 
@@ -62,9 +63,9 @@ def test_no_window_without_display_or_with_softgl_headless(monkeypatch):
     monkeypatch.delenv("DISPLAY", raising=False)
     monkeypatch.delenv("SOFTGL_HEADLESS", raising=False)
     assert not W.display_available()
-    monkeypatch.setenv("DISPLAY", ":0")
-    monkeypatch.setenv("SOFTGL_HEADLESS", "1")
-    assert not W.display_available()
+    # SOFTGL_HEADLESS=1 on a display: the session glutInit makes from the environment is headless
+    assert glut_session.Session.from_environ({"DISPLAY": ":0", "SOFTGL_HEADLESS": "1"}).headless
+    assert not glut_session.Session.from_environ({"DISPLAY": ":0"}).headless
 
 
 def test_get_modifiers_inside_and_outside_input_callbacks(tmp_path, monkeypatch, capsys):
@@ -74,7 +75,7 @@ def test_get_modifiers_inside_and_outside_input_callbacks(tmp_path, monkeypatch,
     require_softgl()
     monkeypatch.setenv("SOFTGL_HEADLESS", "1")
     monkeypatch.setenv("SOFTGL_OUT", "")
-    G._reset()
+    glut_session.reset()
     try:
         G.glutInit(["prog"])
         wid = G.glutCreateWindow(b"m")
@@ -83,16 +84,16 @@ def test_get_modifiers_inside_and_outside_input_callbacks(tmp_path, monkeypatch,
         G.glutKeyboardFunc(lambda k, x, y: seen.append((k, G.glutGetModifiers())))
         G.glutMouseFunc(lambda b, s, x, y: (seen.append((b, s, G.glutGetModifiers())), G.glutLeaveMainLoop()))
         G.glutIdleFunc(lambda: None)
-        monkeypatch.setenv("SOFTGL_FRAMES", "100")
-        G._queue_event(wid, "Keyboard", b"A", 1, 2, modifiers=G.GLUT_ACTIVE_SHIFT)
-        G._queue_event(wid, "Mouse", G.GLUT_LEFT_BUTTON, G.GLUT_DOWN, 1, 2, modifiers=G.GLUT_ACTIVE_CTRL | G.GLUT_ACTIVE_ALT)
+        glut_session.current().frame_limit = 100
+        glut_session.current().queue_event(wid, "Keyboard", b"A", 1, 2, modifiers=G.GLUT_ACTIVE_SHIFT)
+        glut_session.current().queue_event(wid, "Mouse", G.GLUT_LEFT_BUTTON, G.GLUT_DOWN, 1, 2, modifiers=G.GLUT_ACTIVE_CTRL | G.GLUT_ACTIVE_ALT)
         G.glutMainLoop()
         assert seen == [(b"A", 1), (0, 0, 6)]
         capsys.readouterr()
         assert G.glutGetModifiers() == 0
         assert capsys.readouterr().err == "freeglut (prog): glutGetModifiers() called outside an input callback\n"
     finally:
-        G._reset()
+        glut_session.reset()
 
 
 # --------------------------------------------------------------------------- on screen (Xvfb + xdotool)
@@ -394,7 +395,7 @@ def test_window_close_request_as_freeglut(monkeypatch, action, windows_left):
     monkeypatch.setenv("SOFTGL_HEADLESS", "1")
     monkeypatch.setenv("SOFTGL_OUT", "")
     monkeypatch.setenv("SOFTGL_FRAMES", "1000")
-    G._reset()
+    glut_session.reset()
     try:
         G.glutInit(["prog"])
         G.glutSetOption(G.GLUT_ACTION_ON_WINDOW_CLOSE, action)
@@ -411,10 +412,10 @@ def test_window_close_request_as_freeglut(monkeypatch, action, windows_left):
                 G.glutLeaveMainLoop()
 
         G.glutIdleFunc(idle)
-        G._state.events.append((1, "_close", (), 0))
+        glut_session.current().queue_event(1, "_close")
         G.glutMainLoop()
         assert log == [("close", 1)]
         assert sorted(G._state.windows) == windows_left
         assert len(ticks) == (5 if action == G.GLUT_ACTION_CONTINUE_EXECUTION else 0)
     finally:
-        G._reset()
+        glut_session.reset()

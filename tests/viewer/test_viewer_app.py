@@ -11,6 +11,7 @@ import pytest
 from conformance.softgl_side import require_softgl
 
 import softgl.GLUT as G
+from softgl.glut import session as glut_session
 from softgl.viewer import Settings, Viewer, get_scene, render_offscreen
 
 W, H = 80, 60
@@ -21,9 +22,9 @@ def headless(tmp_path, monkeypatch):
     monkeypatch.setenv("SOFTGL_HEADLESS", "1")
     monkeypatch.setenv("SOFTGL_OUT", str(tmp_path / "frames"))
     monkeypatch.setenv("SOFTGL_FRAMES", "10")
-    G._reset()
+    glut_session.reset()
     yield tmp_path / "frames"
-    G._reset()
+    glut_session.reset()
 
 
 def _frames(out):
@@ -43,10 +44,10 @@ def test_keys_and_drags_reach_the_picture_and_the_status_line(headless):
         ("Mouse", G.GLUT_LEFT_BUTTON, G.GLUT_DOWN, 40, 30), ("Motion", 50, 30), ("Motion", 60, 40),
         ("Mouse", G.GLUT_LEFT_BUTTON, G.GLUT_UP, 60, 40),
     ]:
-        G._queue_event(wid, *event)
-    G._queue_event(wid, "Mouse", G.GLUT_LEFT_BUTTON, G.GLUT_DOWN, 10, 10, modifiers=G.GLUT_ACTIVE_SHIFT)
-    G._queue_event(wid, "Motion", 30, 14)
-    G._queue_event(wid, "Mouse", G.GLUT_LEFT_BUTTON, G.GLUT_UP, 30, 14, modifiers=G.GLUT_ACTIVE_SHIFT)
+        glut_session.current().queue_event(wid, *event)
+    glut_session.current().queue_event(wid, "Mouse", G.GLUT_LEFT_BUTTON, G.GLUT_DOWN, 10, 10, modifiers=G.GLUT_ACTIVE_SHIFT)
+    glut_session.current().queue_event(wid, "Motion", 30, 14)
+    glut_session.current().queue_event(wid, "Mouse", G.GLUT_LEFT_BUTTON, G.GLUT_UP, 30, 14, modifiers=G.GLUT_ACTIVE_SHIFT)
     G.glutMainLoop()
     want = Settings(shade_model="phong", specular_model="reflection", lights=(True, True) + (False,) * 6,
                     shininess=64.0, rotation=(5.0, 10.0), light=(10.0, 2.0))
@@ -64,8 +65,8 @@ def test_quit_key_leaves_the_loop(headless):
     G.glutInit(["view"])
     viewer = Viewer(get_scene("torus"), W, H, spin=True)  # spinning: never idle on its own
     wid = viewer.open()
-    G._queue_event(wid, "Keyboard", b"q", 0, 0)
-    G._queue_event(wid, "Keyboard", b"f", 0, 0)  # not delivered: the loop is left at q
+    glut_session.current().queue_event(wid, "Keyboard", b"q", 0, 0)
+    glut_session.current().queue_event(wid, "Keyboard", b"f", 0, 0)  # not delivered: the loop is left at q
     G.glutMainLoop()
     assert viewer.settings.shade_model == "smooth" and viewer.frames == 0
 

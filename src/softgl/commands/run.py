@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import sys
 from pathlib import Path
 
@@ -121,7 +122,8 @@ def _run(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     explicit_file_options = (args.out is not None or args.frames is not None or bool(args.events)
                              or args.fps is not None or args.start is not None)
     # a window only when asked for nothing that needs files or the virtual clock
-    headless = args.headless or explicit_file_options or not display_available()
+    headless = (args.headless or explicit_file_options or os.environ.get("SOFTGL_HEADLESS", "") not in ("", "0")
+                or not display_available())
     opts = RunOptions(program=program, args=list(args.program_args), headless=headless, frames=args.frames,
                       out=out, fps=args.fps or DEFAULT_FPS, start=args.start or 0.0, events=args.events, lenient=args.lenient,
                       timeout=args.timeout)

@@ -102,10 +102,12 @@ def _queue_event(window: int, kind: str, *args: Any, modifiers: int = 0) -> None
 
     ``kind`` is a callback type name ("Keyboard", "Special", "Mouse", "Motion",
     "PassiveMotion", ...); ``args`` are the callback's arguments (keyboard keys
-    as 1-byte ``bytes``, as PyOpenGL passes them). For tests and a future
-    interactive window. ``modifiers`` is what glutGetModifiers answers during the callback.
+    as 1-byte ``bytes``, as PyOpenGL passes them). ``modifiers`` is what glutGetModifiers
+    answers during the callback.  The public form: ``softgl.glut.session.current().queue_event``.
     """
-    _state.events.append((int(window), kind, tuple(args), int(modifiers)))
+    from . import session
+
+    session.current().queue_event(window, kind, *args, modifiers=modifiers)
 
 # --------------------------------------------------------------------------- menus (bookkeeping only)
 

@@ -1,80 +1,37 @@
-"""The GLUT main loop: freeglut's event order, frame presentation, the clock."""
+"""The GLUT main loop: freeglut's event order; frames go to the session
+(:mod:`softgl.glut.session`: frame limit, clock, input queue, frame sink)."""
 from __future__ import annotations
 
 import heapq
 import os
 import time
-from pathlib import Path
 from typing import Any, Callable
 
+from . import session as _session
 from .constants import *  # noqa: F401,F403
-from .constants import _DEFAULT_FRAME_MS
+from .session import FrameLimit
 from .state import GLUTError, _Window, _fatal, _gl, _make_current, _require_init, _state, _warn
 
 _MAX_ITERATIONS_WITHOUT_FRAME = 100_000
 
 
-class FrameLimit(SystemExit):
-    """A headless run's frame limit (SOFTGL_FRAMES) ends the run: raised when the program
-    presents one more frame without having returned to the main loop (a display callback
-    that never returns, its own drawing loop, frames drawn after glutMainLoop returned) and
-    by glutMainLoopEvent/glutCheckLoop once the limit is reached.  A SystemExit (status 0),
-    so the program's ``except Exception`` handlers let it through."""
-
-    def __init__(self) -> None:
-        super().__init__(0)
-
-
-def _env_int(name: str, default: int, minimum: int) -> int:
-    raw = os.environ.get(name)
-    if raw is None or raw.strip() == "":
-        return default
-    try:
-        value = int(raw)
-    except ValueError:
-        raise ValueError(f"softgl: environment variable {name}={raw!r} is not an integer") from None
-    if value < minimum:
-        raise ValueError(f"softgl: environment variable {name}={raw!r} must be >= {minimum}")
-    return value
-
-
-def _env_float(name: str, default: float) -> float:
-    raw = os.environ.get(name)
-    if raw is None or raw.strip() == "":
-        return default
-    try:
-        value = float(raw)
-    except ValueError:
-        raise ValueError(f"softgl: environment variable {name}={raw!r} is not a number") from None
-    if not value >= 0:
-        raise ValueError(f"softgl: environment variable {name}={raw!r} must be >= 0")
-    return value
-
-
 def _present(win: _Window) -> None:
-    """Present the window's current image as the next frame: inside the main loop, and
-    anywhere once :func:`_count_every_frame` was called (``softgl run``)."""
+    """Present the window's current image as the session's next frame: inside the main
+    loop, and anywhere when the session counts every frame (``softgl run``)."""
     s = _state
-    if not (s.in_loop or s.every_frame):
+    session = _session.current()
+    if not (s.in_loop or session.count_every_frame):
         return
     if win.native is not None:
         # windowed: show the frame; no files are written and no frame limit applies
-        s.frames_presented += 1
-        win.native.show(win.ctx.image())
+        image = win.ctx.image()
+        win.native.show(image)
         s.presented_this_iteration = True
+        session.present(image, on_screen=True)
         return
-    if s.frames_presented >= s.frame_limit:
-        # the limit was reached and the program went on drawing without returning to the loop
-        raise FrameLimit()
-    s.frames_presented += 1
-    if s.out_dir is not None:
-        s.out_dir.mkdir(parents=True, exist_ok=True)
-        path = s.out_dir / f"frame_{s.frames_presented:04d}.png"
-        win.ctx.save(str(path))
-        s.saved_frames.append(path)
     s.presented_this_iteration = True
-    s.clock.advance(s.frame_ms)
-    if s.frames_presented >= s.frame_limit:
+    session.present(win.ctx.image)  # FrameLimit past the limit
+    if session.limit_reached:
         s.leave = True
 
 
@@ -107,10 +64,10 @@ def _display(win: _Window) -> None:
     if func is None:
         # freeglut refuses to show a window without a display callback
         _fatal(f"ERROR:  No display callback registered for window {win.id}")
-    before = _state.frames_presented
+    before = _session.current().frames_presented
     _make_current(win)
     func()
-    if not _state.has_present_hook and not win.double_buffered and _state.frames_presented == before:
+    if not _state.has_present_hook and not win.double_buffered and _session.current().frames_presented == before:
         # softgl.GL cannot tell us about glFlush: present the single-buffered frame ourselves
         _present(win)
 
@@ -249,36 +206,15 @@ def glutMainLoop() -> None:
     _run(single=False)
 
 
-def _configure_output() -> None:
-    """Frame limit, output directory and frame period from SOFTGL_FRAMES, SOFTGL_OUT, SOFTGL_FRAME_MS."""
-    s = _state
-    s.frame_limit = _env_int("SOFTGL_FRAMES", 1, 1)
-    out = os.environ.get("SOFTGL_OUT", "frames")
-    s.out_dir = Path(out) if out else None
-    s.frame_ms = _env_float("SOFTGL_FRAME_MS", _DEFAULT_FRAME_MS)
-
-
-def _count_every_frame() -> None:
-    """From now on every presented frame counts, in or out of the main loop -- a program
-    that draws and swaps once without glutMainLoop, or runs its own loop, presents frames
-    too -- numbered on across glutMainLoop runs (``softgl run`` calls this before the program
-    starts; undone by :func:`softgl.glut.state._reset`)."""
-    _configure_output()
-    _state.every_frame = True
-    _state.frames_presented = 0
-    _state.saved_frames = []
-
-
 def _run(single: bool) -> None:
     s = _state
     if s.in_loop:
         raise GLUTError("softgl: glutMainLoop/glutMainLoopEvent called from inside a GLUT callback")
-    _configure_output()
-    timeout_s = _env_float("SOFTGL_TIMEOUT", 60.0)
-    if not (s.every_frame or (single and s.event_session)):
+    session = _session.current()
+    timeout_s = session.timeout_s
+    if not (session.count_every_frame or (single and s.event_session)):
         # a glutMainLoop run, or the first of a series of glutMainLoopEvent calls, starts counting frames
-        s.frames_presented = 0
-        s.saved_frames = []
+        session.restart()
     s.event_session = single
     s.leave = False
     s.in_loop = True
@@ -307,16 +243,16 @@ def _run(single: bool) -> None:
         while not s.leave:
             if not s.windows:
                 break  # freeglut leaves the loop when the last window is gone
-            frames_before = s.frames_presented
+            frames_before = session.frames_presented
             _iterate()
             if single or s.leave:
                 break
-            idle_iterations = 0 if s.frames_presented != frames_before else idle_iterations + 1
+            idle_iterations = 0 if session.frames_presented != frames_before else idle_iterations + 1
             if idle_iterations >= _MAX_ITERATIONS_WITHOUT_FRAME:
                 _warn(f"softgl: {idle_iterations} main-loop iterations presented no frame; leaving glutMainLoop")
                 break
             if time.monotonic() - wall_start > timeout_s:
-                _warn(f"softgl: glutMainLoop ran longer than SOFTGL_TIMEOUT={timeout_s:g} s; leaving it")
+                _warn(f"softgl: glutMainLoop ran longer than its timeout ({timeout_s:g} s); leaving it")
                 break
             if not _pending():
                 if not s.timers:
@@ -327,7 +263,7 @@ def _run(single: bool) -> None:
                     if wait_ms > 0:
                         remaining = timeout_s - (time.monotonic() - wall_start)
                         if wait_ms / 1000.0 > remaining:
-                            _warn(f"softgl: next timer is due after SOFTGL_TIMEOUT={timeout_s:g} s; leaving glutMainLoop")
+                            _warn(f"softgl: next timer is due after the timeout ({timeout_s:g} s); leaving glutMainLoop")
                             break
                         time.sleep(wait_ms / 1000.0)
                 else:
@@ -343,25 +279,26 @@ def _run(single: bool) -> None:
         s.leave = False
         if set_hook is not None:
             set_hook(None)
-    if single and s.frames_presented >= s.frame_limit:
+    if single and session.limit_reached:
         # a program driving its own loop with glutMainLoopEvent cannot be left any other way
         raise FrameLimit()
 
 
 def _attach_display() -> None:
-    """At glutInit: with a display (and not SOFTGL_HEADLESS=1) windows go on screen, as
-    freeglut opens its X windows at glutCreateWindow; the GLUT clock is then the wall
-    clock unless SOFTGL_CLOCK says otherwise."""
+    """At glutInit: with a display (and a session that is not headless) windows go on
+    screen, as freeglut opens its X windows at glutCreateWindow; the GLUT clock is then
+    the wall clock unless the session names one."""
     s = _state
-    if not os.environ.get("DISPLAY") or os.environ.get("SOFTGL_HEADLESS", "") not in ("", "0"):
+    session = _session.current()
+    if session.headless or not os.environ.get("DISPLAY"):
         return  # decided before importing tkinter: headless runs never load it
     from . import window
 
     if not window.display_available():
         return
     s.backend = window.TkBackend.get()
-    if not os.environ.get("SOFTGL_CLOCK"):
-        s.clock.mode = "real"  # a window shows wall-clock time: timers really wait
+    if session.clock_mode is None:
+        session.clock.mode = "real"  # a window shows wall-clock time: timers really wait
 
 
 def _open_windows() -> bool:
@@ -391,7 +328,7 @@ def _run_windowed(single: bool) -> None:
     """The main loop on screen: pump Tk's X events (they queue GLUT events), then one
     freeglut iteration; sleep briefly when nothing is pending.  Runs until
     glutLeaveMainLoop, SystemExit from a callback, a window close, or the last
-    window is destroyed -- no frame limit, nothing written to SOFTGL_OUT."""
+    window is destroyed -- no frame limit, nothing written to the session's sink."""
     s = _state
     try:
         while not s.leave and s.windows:
@@ -407,8 +344,3 @@ def _run_windowed(single: bool) -> None:
     except SystemExit as exc:
         if exc.code not in (None, 0):
             raise  # as headless: a non-zero status is the program's
-
-
-def _last_frames() -> list[Path]:
-    """Paths of the frames written by the last glutMainLoop run, in order."""
-    return list(_state.saved_frames)

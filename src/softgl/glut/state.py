@@ -9,12 +9,13 @@ from __future__ import annotations
 
 import itertools
 import sys
-import time
 from pathlib import Path
 from typing import Any, Callable, Optional
 
 from .constants import *  # noqa: F401,F403
-from .constants import _DEFAULT_DISPLAY_MODE, _DEFAULT_FRAME_MS, _DEFAULT_WINDOW_SIZE, Callback
+from .constants import _DEFAULT_DISPLAY_MODE, _DEFAULT_WINDOW_SIZE, Callback
+from . import session as _session
+from .session import Clock
 
 
 class _Window:
@@ -52,28 +53,7 @@ class _Menu:
 
 
 
-class _Clock:
-    """GLUT_ELAPSED_TIME source in milliseconds since glutInit (see module docstring)."""
-
-    def __init__(self, mode: str = "virtual") -> None:
-        if mode not in ("virtual", "real"):
-            raise ValueError(f"softgl: SOFTGL_CLOCK={mode!r}: use 'virtual' (the default) or 'real'")
-        self.mode = mode
-        self._t0 = time.monotonic()
-        self._virtual_ms = 0.0
-
-    def now(self) -> float:
-        if self.mode == "real":
-            return (time.monotonic() - self._t0) * 1000.0
-        return self._virtual_ms
-
-    def advance(self, ms: float) -> None:
-        if self.mode != "real" and ms > 0:
-            self._virtual_ms += ms
-
-    def advance_to(self, t_ms: float) -> None:
-        if self.mode != "real" and t_ms > self._virtual_ms:
-            self._virtual_ms = t_ms
+_Clock = Clock  # the GLUT clock lives in the session (softgl.glut.session)
 
 
 class _State:
@@ -85,7 +65,6 @@ class _State:
         self.display_mode = _DEFAULT_DISPLAY_MODE
         self.init_size = _DEFAULT_WINDOW_SIZE
         self.init_pos = (-1, -1)
-        self.clock = _Clock()  # replaced by glutInit, which reads SOFTGL_CLOCK
         self.windows: dict[int, _Window] = {}
         self.next_window_id = 1
         self.current = 0
@@ -94,8 +73,6 @@ class _State:
         self.menu_status: Callback = None
         self.timers: list[tuple[float, int, Callable[[int], Any], int]] = []
         self.timer_seq = itertools.count()
-        # queued input: (window id, callback type name, callback arguments, GLUT_ACTIVE_* modifiers)
-        self.events: list[tuple[int, str, tuple[Any, ...], int]] = []
         # glutGetModifiers' answer: the modifiers of the input event being delivered, None outside one
         self.modifiers: Optional[int] = None
         self.backend: Any = None  # softgl.glut.window.TkBackend while the loop runs in a real window
@@ -106,26 +83,54 @@ class _State:
         # main-loop state
         self.in_loop = False
         self.leave = False
-        self.frames_presented = 0
-        self.frame_limit = 1
-        self.out_dir: Optional[Path] = Path("frames")
-        self.frame_ms = _DEFAULT_FRAME_MS
-        self.saved_frames: list[Path] = []
         self.presented_this_iteration = False
         self.has_present_hook = False
         self.event_session = False  # frames are being counted across glutMainLoopEvent calls
-        self.every_frame = False  # frames presented outside the main loop count too (softgl run)
         # menus (bookkeeping only)
         self.menus: dict[int, _Menu] = {}
         self.menu_ids = itertools.count(1)
         self.current_menu = 0
+
+    # The run's clock, input queue and frames are the session's (softgl.glut.session).
+    @property
+    def clock(self) -> Clock:
+        return _session.current().clock
+
+    @property
+    def events(self) -> list[tuple[int, str, tuple[Any, ...], int]]:
+        return _session.current().events
+
+    # For code not yet moved to softgl.glut.session's public API (Session.present,
+    # Session.frames, Session.frame_limit): the session's values.
+    @property
+    def frames_presented(self) -> int:
+        return _session.current().frames_presented
+
+    @frames_presented.setter
+    def frames_presented(self, value: int) -> None:
+        _session.current().frames_presented = value
+
+    @property
+    def frame_limit(self) -> float:
+        limit = _session.current().frame_limit
+        return float("inf") if limit is None else limit
+
+    @property
+    def out_dir(self) -> Optional[Path]:
+        return getattr(_session.current().sink, "directory", None)
+
+    @property
+    def saved_frames(self) -> list[Path]:
+        paths = getattr(_session.current().sink, "paths", None)
+        return paths if paths is not None else []
 
 
 _state = _State()
 
 
 def _reset() -> None:
-    """Forget every window, callback, timer and glutInit (for tests and the CLI).
+    """Forget every window, callback, timer, glutInit and the session (public:
+    :func:`softgl.glut.session.reset`).
 
     Re-initialises :data:`_state` in place (other modules hold references to it)."""
     for win in list(_state.windows.values()):
@@ -134,6 +139,7 @@ def _reset() -> None:
         _release_context(win.ctx)
     _state.__dict__.clear()
     _state.__init__()  # type: ignore[misc]
+    _session._current = None  # the next glutInit (or session.current()) makes a new one
 
 
 def _make_current(win: _Window) -> None:

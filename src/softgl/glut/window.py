@@ -128,10 +128,8 @@ def translate_button(x_button: int) -> int:
 
 
 def display_available() -> bool:
-    """Whether glutMainLoop opens real windows: a display is set and Tk can connect to
-    it, and SOFTGL_HEADLESS is not 1."""
-    if os.environ.get("SOFTGL_HEADLESS", "") not in ("", "0"):
-        return False
+    """Whether windows can go on screen: a display is set and Tk can connect to it (a
+    session that is not headless then opens them)."""
     if not os.environ.get("DISPLAY"):
         return False
     return TkBackend.get() is not None

@@ -3,14 +3,13 @@ current window, title, size, position, redisplay, swap)."""
 from __future__ import annotations
 
 import functools
-import os
 import re
 from typing import Any, Callable, Sequence
 
-from . import loop
+from . import loop, session
 from .constants import *  # noqa: F401,F403
 from .constants import _DEFAULT_WINDOW_SIZE, _SCREEN_SIZE
-from .state import _Clock, _Window, _as_bytes, _as_str, _current_window, _fatal, _gl, _make_current, _release_context, _require_init, _state, _warn
+from .state import _Window, _as_bytes, _as_str, _current_window, _fatal, _gl, _make_current, _release_context, _require_init, _state, _warn
 # --------------------------------------------------------------------------- initialisation
 
 # freeglut's own command-line options (fg_init.c) and whether each takes a value.
@@ -70,7 +69,8 @@ def glutInit(*args: Any) -> Any:
     items = [_as_bytes(a) for a in argv]
     if not items:
         items = [b"foo"]
-    _state.clock = _Clock(os.environ.get("SOFTGL_CLOCK", "virtual") or "virtual")
+    run = session.current()  # the installed session, or one from the environment (python prog.py)
+    run.clock = session.Clock(run.clock_mode or "virtual")  # GLUT_ELAPSED_TIME counts from glutInit
     _state.initialized = True
     _state.program_name = items[0].decode("utf-8", "replace")
     loop._attach_display()
@@ -149,6 +149,7 @@ def glutCreateWindow(title: Any) -> int:
                          alpha=bool(mode & GLUT_ALPHA), double_buffered=bool(mode & GLUT_DOUBLE))
     wid = _state.next_window_id
     _state.next_window_id += 1
+    session.current().windows_created += 1
     win = _Window(wid, _as_str(title), (width, height), _state.init_pos, _state.display_mode, ctx)
     if hasattr(ctx, "present_hook"):
         # softgl.Context calls its present_hook from glFlush/glFinish

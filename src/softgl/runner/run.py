@@ -5,20 +5,24 @@ stand-ins of :mod:`softgl.runner.shim` installed, the virtual clock of
 :mod:`softgl.runner.clock` patched into ``time`` (headless runs), and the
 ``--events`` of :mod:`softgl.runner.events` queued at frame boundaries:
 
-* events numbered N are queued (``softgl.GLUT._queue_event``) as soon as frame N-1
-  has been presented -- right after the glutSwapBuffers/glFlush/glFinish that
-  presented it returns -- so the GLUT loop delivers them at the start of its next
+The run is configured through a GLUT session (:class:`softgl.glut.session.Session`:
+frame limit, virtual clock, frame sink -- a directory or a streamed GIF/MP4 -- and
+input queue) installed before the program starts; no environment variable is set.
+
+* events numbered N are queued (``Session.queue_event``) as soon as frame N-1
+  has been presented -- by the session's ``on_present`` callback, inside the
+  glutSwapBuffers/glFlush/glFinish that presented it -- so the GLUT loop delivers them at the start of its next
   iteration, before the reshape/timers/display/idle work that draws frame N, or,
   when an input callback presented frame N-1, in the same pass over the input (as
   freeglut reads the X events sent meanwhile; frame-1 events are queued when
   glutMainLoop starts);
 * the clock's frame count k is bumped at the same point, so the display callback
   of frame N reads ``start + (N-1)/fps``; GLUT's own timer clock advances one
-  frame period (``SOFTGL_FRAME_MS = 1000/fps``) per presented frame.
+  frame period (``Session.frame_ms = 1000/fps``) per presented frame.
 
 Everything the run changes -- ``sys.modules``' OpenGL entries, ``sys.argv``,
-``sys.path[0]``, the ``time`` module, ``SOFTGL_*`` environment variables, GLUT's
-state, ``softgl.ERROR_CHECKING`` -- is restored when it returns.
+``sys.path[0]``, the ``time`` module, GLUT's state and session,
+``softgl.ERROR_CHECKING`` -- is restored when it returns.
 """
 from __future__ import annotations
 
@@ -26,11 +30,9 @@ import contextlib
 import os
 import re
 import runpy
-import shutil
 import signal
 import sys
 import threading
-import tempfile
 import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -42,6 +44,7 @@ from . import shim
 from .clock import VirtualClock, patched_time
 from .events import Event
 from .submodules import UnimplementedModule
+from softgl.output.images import OutputError
 from . import toolkits
 
 ANIMATION_SUFFIXES = (".gif", ".mp4")
@@ -119,9 +122,11 @@ class Session:
 
     # --- shim.Hooks
     def presented(self) -> None:
-        from softgl.glut.state import _state as state
+        """Frames presented since the last call: each bumps the clock and queues the next
+        frame's events (the GLUT session's ``on_present`` callback)."""
+        from softgl.glut import session
 
-        while self.clock.frames < state.frames_presented:
+        while self.clock.frames < session.current().frames_presented:
             self.clock.frames += 1
             self._queue(self.clock.frames + 1)
 
@@ -152,14 +157,16 @@ class Session:
 
     def _queue(self, frame: int) -> None:
         from softgl import GLUT
+        from softgl.glut import session
 
+        if not session.current().windows_created:
+            return  # not a GLUT program: its toolkit delivers the events (softgl.runner.toolkits)
         events = self.pending.pop(frame, [])
         if not events:
             return
-        state = GLUT._state
-        wid = state.current if state.current in state.windows else min(state.windows, default=1)
+        wid = GLUT.glutGetWindow() or 1  # the current window; the first when none is current
         for ev in events:
-            GLUT._queue_event(wid, ev.kind, *ev.callback_args(GLUT))
+            session.current().queue_event(wid, ev.kind, *ev.callback_args(GLUT))
 
 
 # --------------------------------------------------------------------------- errors
@@ -255,25 +262,6 @@ def _time_limit(seconds: Optional[float]) -> Iterator[None]:
 
 
 @contextlib.contextmanager
-def temporary_environ(values: dict[str, Optional[str]]) -> Iterator[None]:
-    """Set (or, for None, remove) environment variables for the duration of the block."""
-    saved = {k: os.environ.get(k) for k in values}
-    for k, v in values.items():
-        if v is None:
-            os.environ.pop(k, None)
-        else:
-            os.environ[k] = v
-    try:
-        yield
-    finally:
-        for k, v in saved.items():
-            if v is None:
-                os.environ.pop(k, None)
-            else:
-                os.environ[k] = v
-
-
-@contextlib.contextmanager
 def _program_argv(program: Path, args: list[str]) -> Iterator[None]:
     saved_argv, saved_path = sys.argv, list(sys.path)
     sys.argv = [str(program), *args]
@@ -309,8 +297,7 @@ def run_program(opts: RunOptions, stderr: Optional[TextIO] = None) -> RunResult:
     presented no frame into an animation, ran past ``opts.timeout`` seconds, or the
     animation could not be written) or :class:`UnimplementedCall`.
     """
-    from softgl import GLUT
-    from softgl.glut import loop
+    from softgl.glut import session as glut_session
 
     err = stderr if stderr is not None else sys.stderr
     program = Path(opts.program)
@@ -318,39 +305,39 @@ def run_program(opts: RunOptions, stderr: Optional[TextIO] = None) -> RunResult:
     clock = VirtualClock(opts.start, opts.fps)
     session = Session(clock, opts.events, opts.lenient, err)
     animation: Optional[Path] = None
-    tmp: Optional[Path] = None
-    out_dir: Optional[Path] = None
+    sink: Optional[glut_session.FrameSink] = None
     if opts.headless:
         out = Path(opts.out) if opts.out is not None else Path("frames")
         if out.suffix.lower() in ANIMATION_SUFFIXES:
             animation = out
-            tmp = out_dir = Path(tempfile.mkdtemp(prefix="softgl-run-"))
+            try:
+                sink = glut_session.AnimationSink(out, opts.fps)  # frames streamed, the file replaced when done
+            except OSError as exc:
+                raise ProgramError(str(exc)) from None
         else:
-            out_dir = out
-            out_dir.mkdir(parents=True, exist_ok=True)
-            for stale in out_dir.iterdir():
+            out.mkdir(parents=True, exist_ok=True)
+            for stale in out.iterdir():
                 if FRAME_NAME.fullmatch(stale.name):
                     stale.unlink()
-        env: dict[str, Optional[str]] = {
-            "SOFTGL_HEADLESS": "1", "SOFTGL_CLOCK": "virtual", "SOFTGL_FRAMES": str(frames),
-            "SOFTGL_OUT": str(out_dir), "SOFTGL_FRAME_MS": repr(clock.frame_ms),
-        }
-    else:
-        env = {"SOFTGL_HEADLESS": None, "SOFTGL_OUT": None, "SOFTGL_FRAMES": None}
+            sink = glut_session.DirectorySink(out)
+        glut = glut_session.Session(frame_limit=frames, frame_ms=clock.frame_ms, clock="virtual", sink=sink,
+                                    headless=True, count_every_frame=True)  # swaps outside glutMainLoop count
+    else:  # a window: no frame limit, nothing written, the wall clock
+        glut = glut_session.Session(frame_limit=None, headless=False)
+    glut.on_present.append(lambda frame: session.presented())
     failure: Optional[ProgramError] = None
     presented = 0
     made_window = False
     written: list[Path] = []
     try:
-        GLUT._reset()
+        glut_session.reset()
+        glut_session.install(glut)
         with contextlib.ExitStack() as stack:
-            stack.enter_context(temporary_environ(env))
             stack.enter_context(_program_argv(program, opts.args))
             stack.enter_context(shim.installed(shim.build_modules(session)))
             stack.enter_context(toolkits.installed(session, opts.headless))  # pygame, glfw, pyglet, Qt
             if opts.headless:
                 stack.enter_context(patched_time(clock))
-                loop._count_every_frame()  # swaps outside glutMainLoop are frames too
             try:
                 with _time_limit(opts.timeout):
                     runpy.run_path(str(program), run_name="__main__")
@@ -366,10 +353,10 @@ def run_program(opts: RunOptions, stderr: Optional[TextIO] = None) -> RunResult:
             except Exception as exc:  # the program's (or an unimplemented call's) failure
                 failure = _program_error(exc)
             presented = clock.frames
-            made_window = GLUT._state.next_window_id > 1
-            written = loop._last_frames()  # the frames written, in order: no glob of the names
+            made_window = glut.windows_created > 0
+            written = glut.frames  # the frames written, in order: no glob of the names
     finally:
-        GLUT._reset()
+        glut_session.reset()
     try:
         undelivered = sorted(k for k in session.pending if k <= frames)
         if undelivered and failure is None:
@@ -378,36 +365,19 @@ def run_program(opts: RunOptions, stderr: Optional[TextIO] = None) -> RunResult:
         if failure is not None:
             raise failure
         no_frame = f"{program.name} presented no frame: {_why_no_frame(made_window, session)}" if not presented else None
-        if animation is not None:
-            if not written:
+        if isinstance(sink, glut_session.AnimationSink):
+            if not sink.count:
                 raise ProgramError(f"{no_frame or program.name + ' presented no frame'}; nothing to write to {animation}")
-            _write_animation(written, animation, opts.fps)
-            written = []
+            try:
+                sink.close()
+            except OSError as exc:  # OutputError's one line, or the encoder's own failed write
+                raise ProgramError(str(exc) if isinstance(exc, OutputError) else
+                                   f"cannot write {animation}: {exc.strerror or exc}") from None
+            sink = None
         return RunResult(written, animation, presented, list(session.skipped_names), undelivered, no_frame)
     finally:
-        if tmp is not None:
-            shutil.rmtree(tmp, ignore_errors=True)
-
-
-def _write_animation(frames: list[Path], path: Path, fps: float) -> None:
-    """Frame PNGs -> a GIF/MP4 at ``fps``, streamed (softgl.output.animation's writer)."""
-    import numpy as np
-    from PIL import Image
-
-    from softgl.output.animation import write_animation
-    from softgl.output.images import OutputError
-
-    def images() -> Iterator[np.ndarray]:
-        for f in frames:
-            with Image.open(f) as im:
-                yield np.asarray(im.convert("RGB"))
-
-    try:
-        write_animation(images(), path, fps)
-    except OutputError as exc:
-        raise ProgramError(str(exc)) from None
-    except OSError as exc:  # the encoder's own write failed (a full disk)
-        raise ProgramError(f"cannot write {path}: {exc.strerror or exc}") from None
+        if isinstance(sink, glut_session.AnimationSink):
+            sink.abort()  # the run failed: no animation, an earlier file at the target kept
 
 
 def _why_no_frame(made_window: bool, session: Session) -> str:

@@ -136,17 +136,22 @@ class NoDisplayError(RuntimeError):
 
 
 def run(scene: str = DEFAULT_SCENE, width: int = 640, height: int = 480, material: str = DEFAULT_MATERIAL,
-        spin: bool = False, print_status: bool = False, require_display: bool = True) -> Viewer:
+        spin: bool = False, print_status: bool = False, require_display: bool = True,
+        session: Optional[Any] = None) -> Viewer:
     """Open the viewer window on ``scene`` and run until q / Esc or the window is closed.
 
     ``print_status`` prints the status line to stdout after every frame (flushed).
-    With ``require_display=False`` the program also runs headless (softgl.GLUT's
-    headless loop: SOFTGL_FRAMES frames, input from ``GLUT._queue_event``) -- for tests.
-    Returns the viewer (its final settings) once the loop has returned."""
+    ``session`` (a :class:`softgl.glut.session.Session`; default: on screen, no frame
+    limit) is the GLUT session the viewer runs in; with ``require_display=False`` and a
+    headless session the viewer runs headless (its frame limit, its sink, input from
+    ``session.queue_event``) -- for tests.  Returns the viewer (its final settings) once
+    the loop has returned."""
     from softgl import GLUT
+    from softgl.glut import session as glut_session
     from softgl.glut import window
 
-    if require_display and not window.display_available():
+    run_session = session if session is not None else glut_session.Session(frame_limit=None, headless=False)
+    if require_display and (run_session.headless or not window.display_available()):
         raise NoDisplayError("no display: set DISPLAY to a running X server (and unset SOFTGL_HEADLESS); "
                              "`softgl tutorial` renders images without one")
     chosen = get_scene(scene, material)
@@ -155,11 +160,13 @@ def run(scene: str = DEFAULT_SCENE, width: int = 640, height: int = 480, materia
         print(v.status(), flush=True)
 
     viewer = Viewer(chosen, width, height, spin=spin, on_frame=report if print_status else None)
+    glut_session.reset()
+    glut_session.install(run_session)
     GLUT.glutInit([sys.argv[0] if sys.argv and sys.argv[0] else "softgl"])
     GLUT.glutSetOption(GLUT.GLUT_ACTION_ON_WINDOW_CLOSE, GLUT.GLUT_ACTION_GLUTMAINLOOP_RETURNS)
     viewer.open(f"softgl view: {chosen.name}")
     try:
         GLUT.glutMainLoop()
     finally:
-        GLUT._reset()
+        glut_session.reset()
     return viewer
