@@ -219,3 +219,27 @@ def test_call_lists_float_names_match_mesa():
     assert [r.error for r in ours] == [r.error for r in mesa] == [0] * len(steps)
     np.testing.assert_array_equal(np.asarray(ours[-1].value).ravel()[12:15], [1, 1, 0])
     np.testing.assert_array_equal(np.asarray(ours[-1].value), np.asarray(mesa[-1].value))
+
+
+def test_list_arguments_wrap_and_error_order_match_mesa():
+    # PyOpenGL passes list names as GLuint and counts as GLsizei through ctypes, which wraps:
+    # glDeleteLists(-1, 5) deletes names 2^32 - 1 .. (nothing here), glGenLists(2^31) is a
+    # negative count. A glNewList while compiling is GL_INVALID_OPERATION even with list 0.
+    require_mesa()
+    steps = [
+        lambda GL: GL.glGenLists(4),
+        lambda GL: GL.glDeleteLists(-1, 5),
+        lambda GL: [GL.glIsList(n) for n in (1, 2, 3, 4)],
+        lambda GL: GL.glGenLists(2 ** 31),                     # INVALID_VALUE
+        lambda GL: GL.glIsList(-1),
+        lambda GL: GL.glNewList(3, GL.GL_COMPILE),
+        lambda GL: GL.glNewList(0, 0x1234),                    # INVALID_OPERATION first
+        lambda GL: GL.glEndList(),
+        lambda GL: GL.glGenLists(1),
+    ]
+    ours, mesa = softgl_run(steps), mesa_run(steps)
+    assert [r.error for r in ours] == [r.error for r in mesa] == [0, 0, 0, 0x0501, 0, 0, 0x0502, 0, 0]
+    for i, (a, b) in enumerate(zip(ours, mesa)):
+        if b.value is not None:
+            assert np.array_equal(np.asarray(a.value, dtype=float), np.asarray(b.value, dtype=float)), (i, a, b)
+    assert ours[2].value == [1, 1, 1, 1] and ours[-1].value == 5

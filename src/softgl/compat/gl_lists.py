@@ -28,6 +28,16 @@ CALL_LISTS_BYTES = {int(C["GL_2_BYTES"]): 2, int(C["GL_3_BYTES"]): 3, int(C["GL_
 MAX_LIST_NAME = 2 ** 32 - 1     # list names are GLuint
 
 
+def _uint(value) -> int:
+    """A GLuint argument as PyOpenGL passes it (ctypes wraps: -1 is 2^32 - 1)."""
+    return int(value) & MAX_LIST_NAME
+
+
+def _sizei(value) -> int:
+    """A GLsizei argument as PyOpenGL passes it (ctypes wraps: 2^31 is -2^31)."""
+    return (int(value) + 2 ** 31) % 2 ** 32 - 2 ** 31
+
+
 @dataclass
 class DisplayList:
     name: int
@@ -100,7 +110,7 @@ class ListNames:
 
 @command(error_result=0)
 def glGenLists(ctx, range):
-    n = int(range)
+    n = _sizei(range)
     if n < 0:
         raise invalid_value("negative range")
     if n == 0:
@@ -110,13 +120,14 @@ def glGenLists(ctx, range):
 
 @command
 def glNewList(ctx, list, mode):
-    name = int(list)
+    # Of two faults, a list already being compiled is reported first, as Mesa does.
+    if ctx.compiling_list is not None:
+        raise invalid_operation("glNewList inside glNewList")
+    name = _uint(list)
     if name == 0:
         raise invalid_value("list name 0")
     if int(mode) not in LIST_MODES:
         raise invalid_enum("mode must be GL_COMPILE or GL_COMPILE_AND_EXECUTE")
-    if ctx.compiling_list is not None:
-        raise invalid_operation("glNewList inside glNewList")
     ctx.compiling_list = DisplayList(name, LIST_MODES[int(mode)])
 
 
@@ -129,7 +140,7 @@ def glEndList(ctx):
 
 
 def execute_list(ctx, name: int) -> None:
-    target = ctx.display_lists.get(int(name))
+    target = ctx.display_lists.get(_uint(name))
     if target is None or ctx.replaying_list >= MAX_LIST_NESTING:
         return    # calling an undefined list does nothing (section 5.4)
     ctx.replaying_list += 1
@@ -155,7 +166,8 @@ def glCallLists(ctx, *args):
                 else names.astype(np.int64)
     else:
         n, gl_type, lists = args
-        if int(n) < 0:
+        n = _sizei(n)
+        if n < 0:
             raise invalid_value("negative count")
         dtype = CALL_LISTS_TYPES.get(int(gl_type))
         width = CALL_LISTS_BYTES.get(int(gl_type))
@@ -173,8 +185,8 @@ def glCallLists(ctx, *args):
             names = np.asarray(lists, dtype=dtype).ravel()[:int(n)]
     base = ctx.state.list_base
     if names.dtype.kind == "f":
-        # GL_FLOAT names are truncated to integers; a NaN or infinite one names no list.
-        names = np.trunc(names[np.isfinite(names)])
+        # GL_FLOAT names are truncated to integers; a NaN, infinite or out-of-range one names no list.
+        names = np.trunc(names[np.abs(names) < 2.0 ** 32])
     for name in names.astype(np.int64).tolist():
         execute_list(ctx, base + name)
 
@@ -186,16 +198,16 @@ def glListBase(ctx, base):
 
 @command
 def glDeleteLists(ctx, list, range):
-    n = int(range)
+    n = _sizei(range)
     if n < 0:
         raise invalid_value("negative range")
-    ctx.display_lists.delete(int(list), n)
+    ctx.display_lists.delete(_uint(list), n)
 
 
 @command(error_result=0)
 def glIsList(ctx, list):
     # Mesa counts names reserved by glGenLists as lists already (they hold empty lists).
-    return int(int(list) in ctx.display_lists)
+    return int(_uint(list) in ctx.display_lists)
 
 
 __all__ = ["glGenLists", "glNewList", "glEndList", "glCallList", "glCallLists", "glListBase",
