@@ -243,3 +243,11 @@ def test_list_arguments_wrap_and_error_order_match_mesa():
         if b.value is not None:
             assert np.array_equal(np.asarray(a.value, dtype=float), np.asarray(b.value, dtype=float)), (i, a, b)
     assert ours[2].value == [1, 1, 1, 1] and ours[-1].value == 5
+
+
+def test_call_list_zero_follows_the_spec_not_mesa():
+    # Section 5.4 names no error for glCallList(0) (docs/CONFORMANCE.md: Mesa's INVALID_VALUE).
+    require_mesa()
+    steps = [lambda GL: GL.glCallList(0), lambda GL: GL.glCallLists([0])]
+    assert [r.error for r in softgl_run(steps)] == [0, 0]
+    assert [r.error for r in mesa_run(steps)] == [0x0501, 0]

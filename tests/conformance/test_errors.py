@@ -302,6 +302,58 @@ CASES: list[Case] = [
           ("bad_target", lambda GL, f=fn, t=bad, p=pname: getattr(GL, f)(t, getattr(GL, p)), INVALID_ENUM))],
     Case("isenabled_inside_begin_end", _begin_end(lambda GL: bool(GL.glIsEnabled(GL.GL_LIGHTING))), INVALID_OPERATION,
          spec="2.6.3", compare_value=True, setup=(lambda GL: GL.glEnable(GL.GL_LIGHTING),)),
+    # -- one call, two faults: section 2.5 does not say which is recorded; softgl reports Mesa's
+    Case("drawarrays_bad_mode_negative_count", lambda GL: GL.glDrawArrays(BAD_ENUM, 0, -1), INVALID_VALUE,
+         spec="2.5, 2.8 (Mesa's order)"),
+    Case("drawelements_bad_mode_negative_count",
+         lambda GL: GL.glDrawElements(BAD_ENUM, -1, GL.GL_UNSIGNED_INT, [0]), INVALID_VALUE,
+         spec="2.5, 2.8 (Mesa's order)", compare_value=True),
+    Case("drawelements_bad_type_negative_count",
+         lambda GL: GL.glDrawElements(GL.GL_TRIANGLES, -1, GL.GL_FLOAT, [0]), INVALID_VALUE,
+         spec="2.5, 2.8 (Mesa's order)"),
+    Case("light_bad_light_bad_value", lambda GL: GL.glLightf(GL.GL_LIGHT0 + 8, GL.GL_SPOT_EXPONENT, -1.0), INVALID_ENUM,
+         spec="2.5"),
+    Case("material_bad_face_bad_value", lambda GL: GL.glMaterialf(BAD_ENUM, GL.GL_SHININESS, 200.0), INVALID_ENUM,
+         spec="2.5"),
+    Case("newlist_zero_bad_mode", lambda GL: GL.glNewList(0, BAD_ENUM), INVALID_VALUE, spec="2.5, 5.4"),
+    Case("vertexpointer_bad_size_bad_stride", lambda GL: GL.glVertexPointer(5, GL.GL_FLOAT, -1, np.zeros(12, np.float32)),
+         INVALID_VALUE, spec="2.5, 2.8", compare_value=True),
+    Case("frustum_zero_width_negative_near", lambda GL: GL.glFrustum(1, 1, -1, 1, -1, 2), INVALID_VALUE,
+         spec="2.11.2"),
+    Case("feedbackbuffer_negative_bad_type",
+         lambda GL: GL.glFeedbackBuffer(-1, BAD_ENUM, np.zeros(4, np.float32)), INVALID_VALUE, spec="2.5, 5.3",
+         compare_value=True),
+    # -- what a refused call returns: what PyOpenGL returns (the array it passed to GL)
+    *[Case(f"{name}_refused_returns_the_array", call, error, spec="2.8", compare_value=True)
+      for name, call, error in (
+          ("vertexpointer_list", lambda GL: GL.glVertexPointer(5, GL.GL_FLOAT, 0, [0.5] * 12), INVALID_VALUE),
+          ("vertexpointer_float64", lambda GL: GL.glVertexPointer(3, GL.GL_FLOAT, -4, np.full(12, 0.25)), INVALID_VALUE),
+          ("colorpointer_list", lambda GL: GL.glColorPointer(2, GL.GL_FLOAT, 0, [1.0] * 8), INVALID_VALUE),
+          ("normalpointer_int_list", lambda GL: GL.glNormalPointer(GL.GL_INT, -1, [1, 2, 3]), INVALID_VALUE),
+          ("texcoordpointer_array", lambda GL: GL.glTexCoordPointer(5, GL.GL_FLOAT, 0, np.ones(8, np.float32)),
+           INVALID_VALUE),
+          ("interleaved_bad_format", lambda GL: GL.glInterleavedArrays(BAD_ENUM, 0, np.ones(6, np.float32)), INVALID_ENUM),
+          ("feedbackbuffer_bad_type", lambda GL: GL.glFeedbackBuffer(6, BAD_ENUM), INVALID_ENUM),
+          ("getlightfv_bad_light_own_array",
+           lambda GL: GL.glGetLightfv(GL.GL_LIGHT0 + 8, GL.GL_DIFFUSE, np.full(4, 7.0, np.float32)), INVALID_ENUM),
+          ("getfloatv_inside_begin_end_own_array",
+           _begin_end(lambda GL: GL.glGetFloatv(GL.GL_CURRENT_COLOR, np.full(4, 7.0, np.float32))), INVALID_OPERATION))],
+    *[Case(f"{name}_accepted_returns_the_array", call, NO_ERROR, spec="2.8", compare_value=True)
+      for name, call in (
+          ("vertexpointer_list", lambda GL: GL.glVertexPointer(3, GL.GL_FLOAT, 0, [0.5] * 12)),
+          ("vertexpointer_float64", lambda GL: GL.glVertexPointer(3, GL.GL_FLOAT, 0, np.full(12, 0.25))),
+          ("normalpointer_array", lambda GL: GL.glNormalPointer(GL.GL_FLOAT, 0, np.ones(9, np.float32))))],
+    # -- capabilities and queries of GL 3.x and later, and glEnable of a client array: not GL 2.1
+    # (Mesa's compatibility profile accepts them, see KNOWN_MESA_DEVIATIONS)
+    *[Case(f"enable_{cap[3:].lower()}", lambda GL, c=cap: GL.glEnable(getattr(GL, c)), INVALID_ENUM,
+           spec="2.8 (arrays are enabled by EnableClientState)" if cap == "GL_VERTEX_ARRAY" else "6.1.1 (not a GL 2.1 capability)",
+           queries=(lambda GL, c=cap: bool(GL.glIsEnabled(getattr(GL, c))),) if cap == "GL_VERTEX_ARRAY" else ())
+      for cap in ("GL_VERTEX_ARRAY", "GL_PRIMITIVE_RESTART", "GL_DEPTH_CLAMP", "GL_FRAMEBUFFER_SRGB",
+                  "GL_TEXTURE_CUBE_MAP_SEAMLESS")],
+    *[Case(f"get_{pname[3:].lower()}", lambda GL, p=pname: GL.glGetIntegerv(getattr(GL, p)), INVALID_ENUM,
+           spec="6.1.1 (not a GL 2.1 query)") for pname in ("GL_MAJOR_VERSION", "GL_NUM_EXTENSIONS")],
+    Case("isenabled_vertex_array_ok", lambda GL: bool(GL.glIsEnabled(GL.GL_VERTEX_ARRAY)), NO_ERROR,
+         spec="6.1.1 (table 6.8)", compare_value=True),
     # -- glClear / glDrawArrays
     Case("clear_bad_bits", lambda GL: GL.glClear(0x00000001), INVALID_VALUE, spec="4.2.3"),
     Case("drawarrays_negative_count", lambda GL: GL.glDrawArrays(GL.GL_TRIANGLES, 0, -1), INVALID_VALUE,
@@ -319,6 +371,13 @@ KNOWN_MESA_DEVIATIONS: list[tuple[str, int, int, str, str]] = [
      "Mesa sets GL_LIGHT_MODEL_AMBIENT to (0.5, 0, 0, 0)"),
     ("materialf_vector_pname", INVALID_ENUM, NO_ERROR, "glMaterialf",
      "Mesa sets GL_DIFFUSE from the scalar plus 3 floats of whatever follows it in memory"),
+    # GL 2.1 enables client arrays with glEnableClientState only; Mesa's glEnable takes them too.
+    ("enable_vertex_array", INVALID_ENUM, NO_ERROR, "glEnable", "Mesa enables the vertex array"),
+    # Mesa implements a later GL (its compatibility profile), softgl GL 2.1, which has no such enums.
+    *[(f"enable_{cap}", INVALID_ENUM, NO_ERROR, "glEnable", "a GL 3.x capability")
+      for cap in ("primitive_restart", "depth_clamp", "framebuffer_srgb", "texture_cube_map_seamless")],
+    *[(f"get_{pname}", INVALID_ENUM, NO_ERROR, "glGetIntegerv", "a GL 3.0 query")
+      for pname in ("major_version", "num_extensions")],
 ]
 """(case, spec error, Mesa 22.3 llvmpipe error, command, note) where Mesa does not follow GL
 2.1; softgl follows the spec there, so its state is not compared with Mesa's."""

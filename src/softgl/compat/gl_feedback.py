@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .core import command, invalid_operation, invalid_value, lookup, require_memory
+from .core import Signal, command, invalid_operation, invalid_value, lookup, require_memory
 from .enums import CONSTANTS as C
 from .enums import table
 
@@ -27,7 +27,20 @@ class Vertex:
         return f"Vertex(vertex={self.vertex!r}, color={self.color!r})"
 
 
-@command(error_result=None, extra_arguments=False)   # PyOpenGL's is Python: no surplus arguments
+def _buffer_as_pyopengl(args):
+    """What PyOpenGL's glFeedbackBuffer returns when GL refuses the call: the caller's buffer,
+    or the zero buffer of `size` floats it allocated (none when that is no size or too large)."""
+    if len(args) > 2 and args[2] is not None:
+        return args[2]
+    try:
+        size = int(args[0])
+        require_memory(size * 4, "glFeedbackBuffer")
+    except (Signal, TypeError, ValueError, OverflowError, IndexError):
+        return None
+    return np.zeros(size, np.float32) if size >= 0 else None
+
+
+@command(error_result=_buffer_as_pyopengl, extra_arguments=False)   # PyOpenGL's is Python: no surplus arguments
 def glFeedbackBuffer(ctx, size, type, buffer=None):
     size = int(size)
     if size < 0:

@@ -174,6 +174,8 @@ def _zeros(dtype):
     output array of the pname's size, zero-filled (None for a pname softgl does not know:
     PyOpenGL raises KeyError for one it does not know)."""
     def result(args):
+        if len(args) > 1 and args[1] is not None:
+            return args[1]   # the caller's own output array, untouched
         try:
             values, kind = _query(core.current(), args[0])
         except (Signal, IndexError):

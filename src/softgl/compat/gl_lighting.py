@@ -132,6 +132,8 @@ def _zeros(sizes: dict, dtype):
     between glBegin and glEnd): its zero-filled output of the pname's size (None for a pname
     softgl does not know: PyOpenGL raises KeyError for one it does not know)."""
     def result(args):
+        if len(args) > 2 and args[2] is not None:
+            return args[2]   # the caller's own output array, untouched
         try:
             return _result(np.zeros(sizes[int(args[1])]), dtype)
         except (KeyError, IndexError, TypeError):
