@@ -133,4 +133,8 @@ def test_no_real_pyopengl_needed_or_touched(tmp_path: Path) -> None:
 def test_glut_state_reset_after_run(tmp_path: Path) -> None:
     program = Path(__file__).with_name("programs") / "static_teapot.py"
     run_program(RunOptions(program, out=tmp_path / "frames"))
-    assert not GLUT._state.initialized and not GLUT._state.windows
+    from softgl.glut import session as glut_session
+
+    # GLUT uninitialised, no window, and no session left installed
+    assert GLUT.glutGet(GLUT.GLUT_INIT_STATE) == 0 and GLUT.glutGetWindow() == 0
+    assert glut_session.installed() is None

@@ -120,7 +120,6 @@ class Session:
         self.skipped_names: list[str] = []
         self.entered_loop = False
 
-    # --- shim.Hooks
     def presented(self) -> None:
         """Frames presented since the last call: each bumps the clock and queues the next
         frame's events (the GLUT session's ``on_present`` callback)."""
@@ -130,24 +129,16 @@ class Session:
             self.clock.frames += 1
             self._queue(self.clock.frames + 1)
 
+    # --- shim.Hooks
     def elapsed_ms(self) -> int:
         return self.clock.elapsed_ms()
 
     def main_loop(self, real: Callable[[], None]) -> None:
         self.entered_loop = True
         self._queue(self.clock.frames + 1)
-        try:
-            real()
-        finally:
-            self.presented()
+        real()
 
-    def main_loop_event(self, real: Callable[[], None]) -> None:
-        self.entered_loop = True
-        self._queue(self.clock.frames + 1)
-        try:
-            real()
-        finally:
-            self.presented()
+    main_loop_event = main_loop
 
     def skipped(self, name: str) -> None:
         if name not in self.skipped_names:

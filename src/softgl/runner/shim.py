@@ -66,9 +66,6 @@ class Hooks(Protocol):
 
     lenient: bool
 
-    def presented(self) -> None:
-        """A call that may have presented a frame (glutSwapBuffers, glFlush, glFinish) returned."""
-
     def elapsed_ms(self) -> int:
         """glutGet(GLUT_ELAPSED_TIME)."""
 
@@ -313,29 +310,14 @@ def build_modules(hooks: Hooks) -> dict[str, types.ModuleType]:
 
     results = Results()  # what --lenient's skipped calls return
     gl = _namespace(GL)
-    real_flush, real_finish = GL.glFlush, GL.glFinish
-
-    def glFlush() -> None:
-        real_flush()
-        hooks.presented()
-
-    def glFinish() -> None:
-        real_finish()
-        hooks.presented()
-
-    gl["glFlush"], gl["glFinish"] = glFlush, glFinish
     glu = _namespace(GLU)
     for name in GLU_NAMES:
         glu.setdefault(name, _null_function(name))
     glut = _namespace(GLUT)
-    real_swap, real_get = GLUT.glutSwapBuffers, GLUT.glutGet
+    real_get = GLUT.glutGet
     real_loop, real_loop_event = GLUT.glutMainLoop, GLUT.glutMainLoopEvent
     real_check_loop = glut_loop.glutCheckLoop
     elapsed = GLUT.GLUT_ELAPSED_TIME
-
-    def glutSwapBuffers() -> None:
-        real_swap()
-        hooks.presented()
 
     def glutGet(query: int) -> int:
         if int(query) == elapsed:
@@ -351,9 +333,9 @@ def build_modules(hooks: Hooks) -> dict[str, types.ModuleType]:
     def glutCheckLoop() -> None:
         hooks.main_loop_event(real_check_loop)
 
-    glut.update(glutSwapBuffers=glutSwapBuffers, glutGet=glutGet, glutMainLoop=glutMainLoop,
+    glut.update(glutGet=glutGet, glutMainLoop=glutMainLoop,
                 glutMainLoopEvent=glutMainLoopEvent, glutCheckLoop=glutCheckLoop)
-    for fn in (glutSwapBuffers, glutGet, glutMainLoop, glutMainLoopEvent, glutCheckLoop):
+    for fn in (glutGet, glutMainLoop, glutMainLoopEvent, glutCheckLoop):
         fn.__doc__ = getattr(GLUT, fn.__name__).__doc__
     for ns in (gl, glu):
         for name, value in list(ns.items()):
