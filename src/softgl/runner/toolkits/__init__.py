@@ -166,6 +166,10 @@ class RunPresenter:
         return int(self.session.clock.elapsed_ms())
 
     def seconds(self) -> float:
+        if not self.headless:  # on screen the program sees the wall clock
+            import time
+
+            return time.perf_counter()
         return float(self.session.clock.seconds())
 
     def warn(self, line: str) -> None:
@@ -194,6 +198,30 @@ TOOLKITS: dict[str, Patcher] = {"pygame": _pygame}
 """Top-level package -> the function that takes it over (returns the function undoing it)."""
 
 
+def _glfw(presenter: Presenter) -> types.ModuleType:
+    from . import glfw as tk
+
+    if not presenter.headless:
+        presenter.warn("glfw: softgl run shows no window for glfw programs yet; the frames are drawn but not "
+                       "shown (--headless --out DIR writes them)")
+    return tk.build_module(presenter)
+
+
+STANDINS: dict[str, Callable[[Presenter], types.ModuleType]] = {"glfw": _glfw}
+"""Top-level package -> the function making softgl's stand-in for it (the real one is not needed)."""
+
+
+class _StandinLoader(importlib.abc.Loader):
+    def __init__(self, make: Callable[[], types.ModuleType]) -> None:
+        self.make = make
+
+    def create_module(self, spec: importlib.machinery.ModuleSpec) -> types.ModuleType:
+        return self.make()
+
+    def exec_module(self, module: types.ModuleType) -> None:
+        pass
+
+
 class _Loader(importlib.abc.Loader):
     def __init__(self, real: importlib.abc.Loader, after: Callable[[types.ModuleType], None]) -> None:
         self.real = real
@@ -216,6 +244,9 @@ class _Finder(importlib.abc.MetaPathFinder):
     def find_spec(self, fullname: str, path: Any, target: Any = None) -> Optional[importlib.machinery.ModuleSpec]:
         if fullname in UNSUPPORTED or fullname.split(".", 1)[0] == "kivy":
             raise UnsupportedToolkit(fullname, UNSUPPORTED.get(fullname, UNSUPPORTED["kivy"]))
+        if fullname in STANDINS:
+            presenter = self.registry.presenter
+            return importlib.machinery.ModuleSpec(fullname, _StandinLoader(lambda: STANDINS[fullname](presenter)))
         if fullname not in TOOLKITS:
             return None
         spec = _real_spec(fullname, self)
@@ -291,6 +322,9 @@ def installed(session: Any, headless: bool) -> Iterator[Registry]:
     (those already imported at once) and the unsupported ones refused; all undone after."""
     registry = Registry(RunPresenter(session, headless))
     finder = _Finder(registry)
+    replaced = {k: v for k, v in sys.modules.items() if k.split(".", 1)[0] in STANDINS}
+    for k in replaced:
+        del sys.modules[k]  # a real glfw imported before the run is not the program's
     sys.meta_path.insert(0, finder)
     try:
         for name in TOOLKITS:
@@ -302,3 +336,6 @@ def installed(session: Any, headless: bool) -> Iterator[Registry]:
         with contextlib.suppress(ValueError):
             sys.meta_path.remove(finder)
         registry.close()
+        for k in [k for k in sys.modules if k.split(".", 1)[0] in STANDINS]:
+            del sys.modules[k]
+        sys.modules.update(replaced)
