@@ -88,9 +88,10 @@ STATE_CALLS = st.one_of(
     call("glPopMatrix"),
     call("glLoadIdentity"),
     call("glTranslatef", floats, floats, floats),
-    # An angle of 1e30 degrees has no meaningful sine in GLfloat (Mesa) or double (softgl):
-    # the angle stays ordinary, the axis may be anything.
-    call("glRotatef", st.floats(-1e4, 1e4, allow_nan=False, width=32), floats, floats, floats),
+    # Mesa turns degrees into radians in GLfloat: beyond a turn or two its sine is off by more
+    # than GLfloat's precision of the result, so the angle stays within two turns; the axis may
+    # be anything.
+    call("glRotatef", st.floats(-720.0, 720.0, allow_nan=False, width=32), floats, floats, floats),
     call("glScalef", floats, floats, floats),
     call("glFrustum", floats, floats, floats, floats, floats, floats),
     call("glOrtho", floats, floats, floats, floats, floats, floats),
@@ -259,6 +260,24 @@ def compiled_and_executed_primitive(sequence: Sequence[tuple[str, tuple]]) -> bo
     return False
 
 
+def errors_unread(sequence: Sequence[tuple[str, tuple]]) -> list[bool]:
+    """Per call: whether its glGetError is not compared. glGetError between glBegin and glEnd is
+    itself an error (2.6.3) and returns 0; Mesa, compiling GL_COMPILE_AND_EXECUTE, answers it
+    as if outside the primitive (docs/CONFORMANCE.md)."""
+    out, inside, compiling = [], False, False
+    for name, args in sequence:
+        if name == "glNewList":
+            compiling = compiling or args[1] == "GL_COMPILE_AND_EXECUTE"
+        elif name == "glEndList":
+            compiling = False
+        elif name == "glBegin":
+            inside = inside or args[0] != BAD
+        elif name == "glEnd":
+            inside = False
+        out.append(inside and compiling)
+    return out
+
+
 def finish_steps() -> list:
     """End any primitive and list the sequence left open, then query the state."""
     return [step("glEnd", ()), step("glEndList", ())] + [step(name, args) for name, args in STATE_QUERIES]
@@ -298,6 +317,17 @@ def _numbers(value: Any):
 def has_nasty_input(sequence: Sequence[tuple[str, tuple]]) -> bool:
     """Whether a call got NaN, an infinity or a value near or beyond GLfloat's range."""
     return any(not math.isfinite(x) or abs(x) >= 1e30 for _, args in sequence for x in _numbers(list(args)))
+
+
+PRODUCTS = {("glGetFloatv", "GL_MODELVIEW_MATRIX"), ("glGetFloatv", "GL_PROJECTION_MATRIX")}
+"""Queries of values computed as matrix products, where Mesa's GLfloat intermediates overflow
+for inputs near GLfloat's range (a rotation axis of 3e38 squares to inf) and softgl's doubles
+do not."""
+
+
+def through_products(query: tuple) -> bool:
+    return query[:2] in PRODUCTS or (query[:1] == ("glGetLightfv",) and query[2:3] in (("GL_POSITION",),
+                                                                                      ("GL_SPOT_DIRECTION",)))
 
 
 def unspecified(a: Any, b: Any) -> bool:
