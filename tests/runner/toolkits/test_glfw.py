@@ -96,3 +96,38 @@ def test_missing_name_is_one_line(tmp_path: Path) -> None:
     with pytest.raises(ProgramError) as info:
         run_program(RunOptions(prog, out=tmp_path / "f"))
     assert info.value.message == "AttributeError: glfw.get_gamepad_state is not implemented by softgl run's glfw"
+
+
+def test_window_shows_the_headless_frame(xvfb_display: str, tmp_path: Path) -> None:
+    """With a display and no --headless: a window whose pixels, grabbed from the X server, are
+    the frame the headless run writes."""
+    from .test_pygame import _cli, _window_screenshot
+
+    program = str(PROGRAMS / "glfw" / "shown.py")
+    env = {k: v for k, v in os.environ.items() if not k.startswith("SOFTGL_")}
+    env.update(DISPLAY=xvfb_display)
+    code = "import sys, softgl.commands.run; from softgl.cli import main; sys.exit(main())"
+    proc = subprocess.Popen([sys.executable, "-c", code, "run", program], cwd=tmp_path, env=env, text=True,
+                            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    try:
+        assert proc.stdout.readline() == "shown\n"
+        found = subprocess.run(["xdotool", "search", "--sync", "--name", "softgl-glfw-shown"],
+                               env=dict(os.environ, DISPLAY=xvfb_display), capture_output=True, text=True, timeout=30)
+        shot = _window_screenshot(xvfb_display, found.stdout.split()[0])
+        proc.stdin.write("\n")
+        proc.stdin.flush()
+        assert proc.wait(timeout=60) == 0, proc.stderr.read()
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert not (tmp_path / "frames").exists()  # a window, no files
+    headless = _cli(["--headless", program], tmp_path, env, stdin="\n")
+    assert headless.returncode == 0, headless.stderr
+    from PIL import Image
+    import numpy as np
+
+    with Image.open(tmp_path / "frames" / "frame_0001.png") as im:
+        frame = np.asarray(im.convert("RGB"))
+    assert shot.shape == frame.shape
+    assert (shot != frame).any(axis=-1).sum() == 0

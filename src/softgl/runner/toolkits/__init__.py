@@ -201,9 +201,6 @@ TOOLKITS: dict[str, Patcher] = {"pygame": _pygame}
 def _glfw(presenter: Presenter) -> types.ModuleType:
     from . import glfw as tk
 
-    if not presenter.headless:
-        presenter.warn("glfw: softgl run shows no window for glfw programs yet; the frames are drawn but not "
-                       "shown (--headless --out DIR writes them)")
     return tk.build_module(presenter)
 
 

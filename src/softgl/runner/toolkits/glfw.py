@@ -26,6 +26,7 @@ A name pyGLFW has and this module lacks raises AttributeError naming it.
 from __future__ import annotations
 
 import sys
+import time
 import types
 from typing import Any, Callable, Optional, Sequence
 
@@ -156,6 +157,7 @@ class Window:
         self.pending: list[tuple[str, tuple[Any, ...]]] = []  # callbacks for the next poll_events
         self.input_modes: dict[int, int] = {}
         self.pos = (0, 0)
+        self.native: Any = None  # the on-screen window (not headless)
 
     def __bool__(self) -> bool:
         return True
@@ -218,6 +220,8 @@ def build_module(presenter: Presenter) -> types.ModuleType:
         title_text = title.decode("utf-8", "replace") if isinstance(title, bytes) else str(title)
         win = Window(int(width), int(height), title_text, ctx, hints)
         state["windows"].append(win)
+        if not presenter.headless:
+            win.native = on_screen(win, scripted)
         presenter.start(lambda events: _queue(events))
         return win
 
@@ -231,6 +235,9 @@ def build_module(presenter: Presenter) -> types.ModuleType:
 
         if window in state["windows"]:
             state["windows"].remove(window)
+        if window.native is not None:
+            window.native.destroy()
+            window.native = None
         if state["current"] is window:
             state["current"] = None
             gl_core.make_current(None)
@@ -246,8 +253,16 @@ def build_module(presenter: Presenter) -> types.ModuleType:
 
     def swap_buffers(window: Window) -> None:
         presenter.present(window.ctx)
+        if window.native is not None:
+            window.native.show(window.ctx.image())
         if presenter.limit_reached:
             window.should_close = True
+
+    def _pump() -> None:
+        for win in state["windows"]:
+            if win.native is not None:
+                win.native.backend.pump()
+                return
 
     def swap_interval(interval: int) -> None:
         pass
@@ -264,14 +279,26 @@ def build_module(presenter: Presenter) -> types.ModuleType:
         return delivered
 
     def poll_events() -> None:
+        _pump()
         _dispatch()
 
     def wait_events() -> None:
-        if not _dispatch():
-            raise stop_signal()  # nothing queued and nothing can come: the program has nothing left to do
+        if presenter.headless:
+            if not _dispatch():
+                raise stop_signal()  # nothing queued and nothing can come: the program has nothing left to do
+            return
+        while state["windows"] and not _dispatch():
+            _pump()
+            time.sleep(0.005)
 
     def wait_events_timeout(timeout: float) -> None:
-        _dispatch()
+        if presenter.headless:
+            _dispatch()
+            return
+        deadline = time.monotonic() + float(timeout)
+        while state["windows"] and not _dispatch() and time.monotonic() < deadline:
+            _pump()
+            time.sleep(0.005)
 
     def post_empty_event() -> None:
         pass
@@ -410,3 +437,47 @@ def build_module(presenter: Presenter) -> types.ModuleType:
 
     mod.__getattr__ = __getattr__  # type: ignore[attr-defined]
     return mod
+
+
+def on_screen(win: Window, scripted: ScriptedInput) -> Any:
+    """A Tk window showing ``win``'s frames, its input turned into ``win``'s GLFW callbacks."""
+    from softgl.glut import constants as glut
+    from softgl.glut.window import TkBackend, TkWindow
+
+    from ..events import Event
+
+    backend = TkBackend.get()
+    if backend is None:
+        raise ToolkitError("glfw.create_window: no window can be opened on $DISPLAY (use --headless)")
+    names = {int(getattr(glut, n)): n for n in dir(glut) if n.startswith("GLUT_KEY_")}
+    buttons = {int(getattr(glut, n)): n for n in _BUTTONS}
+    states = {int(glut.GLUT_DOWN): "GLUT_DOWN", int(glut.GLUT_UP): "GLUT_UP"}
+
+    class GlfwTkWindow(TkWindow):
+        def _queue(self, kind: str, *args: Any, modifiers: int = 0) -> None:
+            if kind in ("Special", "SpecialUp"):
+                args = (names.get(int(args[0]), "GLUT_KEY_F1"), *args[1:])
+            elif kind == "Mouse":
+                if int(args[0]) not in buttons:
+                    return
+                args = (buttons[int(args[0])], states[int(args[1])], *args[2:])
+            elif kind not in ("Keyboard", "KeyboardUp", "Motion", "PassiveMotion"):
+                return
+            win.pending.extend(scripted.calls([Event(0, kind, tuple(args))]))
+
+        def _on_configure(self, event: Any) -> None:
+            size = (int(event.width), int(event.height))
+            if size != self.size and size[0] > 0 and size[1] > 0:
+                self.size = size
+                win.size = size
+                win.ctx.resize(*size)
+                win.pending.extend([("window_size", size), ("framebuffer_size", size)])
+
+        def _on_close(self) -> None:
+            win.should_close = True
+            win.pending.append(("window_close", ()))
+
+    spec = types.SimpleNamespace(id=0, title=win.title, x=-1, y=-1, width=win.size[0], height=win.size[1], status="")
+    native = GlfwTkWindow(backend, spec)  # type: ignore[arg-type]
+    backend.root.update()
+    return native
