@@ -163,6 +163,16 @@ def real(value, position: int) -> float:
     return value if type(value) is float else c_value("d", value, position)
 
 
+def reals(values) -> tuple:
+    """GLfloat / GLdouble arguments kept in double precision (colours, normals, vertices: the
+    hot immediate-mode calls): Python floats as they are, anything else through real."""
+    values = tuple(values)
+    for v in values:
+        if type(v) is not float:
+            return tuple(real(v, i + 1) for i, v in enumerate(values))
+    return values
+
+
 def c_arguments(codes: str, args: tuple) -> tuple:
     """Each scalar argument converted by c_value; pointers and arguments past the prototype as given."""
     return tuple(value if i >= len(codes) or codes[i] == "p" else c_value(codes[i], value, i + 1)

@@ -14,7 +14,7 @@ from ..pipeline.lighting import material_arrays
 from ..pipeline.records import PRIMITIVE_MODES, VertexBatch
 from ..pipeline.transform import homogeneous
 from . import core, errors
-from .convert import SUFFIX_TYPES, c_array, c_arguments, c_value, exactly, real, signed_to_float, unsigned_to_float, vector
+from .convert import SUFFIX_TYPES, c_array, c_arguments, c_value, exactly, real, reals, signed_to_float, unsigned_to_float, vector
 from .core import command, invalid_enum, invalid_value, lookup
 from .enums import CONSTANTS as C
 from .enums import table
@@ -191,7 +191,7 @@ def _to_float(suffix: str, vector_form: bool):
     convert.exactly read), integers mapped by table 2.9."""
     codes = SUFFIX_TYPES[suffix] * 4
     if suffix in ("f", "d"):
-        return lambda values: c_arguments(codes, tuple(values))
+        return reals
     bits, signed = _INT_TYPES[suffix]
     to_float = signed_to_float if signed else unsigned_to_float
     if vector_form:
@@ -203,7 +203,7 @@ def _coordinates(suffix: str):
     """Vertex coordinates as ctypes accepts them (a wrong type raises ArgumentError); float
     coordinates are kept in double precision, integers as ctypes wraps them."""
     if suffix in ("f", "d"):
-        return lambda *values: tuple(real(v, i + 1) for i, v in enumerate(values))
+        return lambda *values: reals(values)
     codes = SUFFIX_TYPES[suffix] * 4
     return lambda *values: c_arguments(codes, values)
 
@@ -231,7 +231,7 @@ def _make_normal(suffix: str, vector_form: bool):
     convert = _to_float(suffix, vector_form)
     if vector_form:
         def f(v, *_ignored):
-            _set_normal(convert(exactly(v, 3)))
+            _set_normal(convert(exactly(v, 3).tolist()))
     elif suffix in ("f", "d"):
         def f(nx, ny, nz, *_ignored):
             _set_normal((real(nx, 1), real(ny, 2), real(nz, 3)))
@@ -245,7 +245,7 @@ def _make_color(n: int, suffix: str, vector_form: bool):
     convert = _to_float(suffix, vector_form)
     if vector_form:
         def f(v, *_ignored):
-            c = convert(exactly(v, n))
+            c = convert(exactly(v, n).tolist())
             _set_color(c if n == 4 else c + (1.0,))
     elif n == 3:
         def f(red, green, blue, *_ignored):
