@@ -138,15 +138,16 @@ def fgDeinitialize() -> None:  # noqa: N802 (freeglut's name)
     """freeglut's fgDeinitialize (PyOpenGL exports it): forget every window and glutInit."""
     _state_mod._reset()
 
-# The private names of the one-file softgl.GLUT, kept for tests and the CLI, by owning submodule.
+# The private names of the one-file softgl.GLUT, by owning submodule, for tests of GLUT's own
+# internals (the runner, the CLI and the viewer use softgl.glut.session's public API instead).
 _PRIVATE: dict[types.ModuleType, tuple[str, ...]] = {
     _constants_mod: ("_DEFAULT_DISPLAY_MODE", "_DEFAULT_FRAME_MS", "_DEFAULT_WINDOW_SIZE", "_DEPTH_BITS", "_Font",
                      "_SCREEN_SIZE", "_SCREEN_SIZE_MM"),
     _state_mod: ("_Clock", "_Menu", "_State", "_Window", "_as_bytes", "_as_str", "_current_window", "_fatal", "_gl",
                  "_make_current", "_not_implemented", "_program_name", "_release_context", "_require_init",
-                 "_reset", "_state", "_warn"),
+                 "_state", "_warn"),
     _windows_mod: ("_GEOMETRY", "_GLUT_OPTIONS", "_apply_geometry", "_window_op"),
-    _callbacks_mod: ("_menu", "_queue_event"),
+    _callbacks_mod: ("_menu",),
     _queries_mod: ("_WINDOW_QUERIES", "_window_query"),
     _shapes_mod: ("_shape", "_shapes"),
     _loop_mod: ("_MAX_ITERATIONS_WITHOUT_FRAME", "_call_window", "_display", "_iterate", "_on_context_flush",

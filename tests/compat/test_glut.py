@@ -272,7 +272,30 @@ def test_system_exit_leaves_the_loop_cleanly():
     glut_session.current().frame_limit = 5
     G.glutMainLoop()  # returns, does not raise
     assert len(glut_session.current().frames) == 1
-    assert not G._state.in_loop
+    G.glutDisplayFunc(G.glutSwapBuffers)
+    G.glutIdleFunc(None)
+    G.glutPostRedisplay()
+    G.glutMainLoop()  # the loop was left: a new one runs (not "called from inside a GLUT callback")
+
+
+def test_nonzero_system_exit_in_a_callback_ends_the_program_with_its_status():
+    # freeglut's callbacks run in the process: exit(3) there is the process's status 3
+    _window()
+    after = []
+
+    def display():
+        G.glutSwapBuffers()
+        sys.exit(3)
+
+    G.glutDisplayFunc(display)
+    G.glutIdleFunc(lambda: after.append(1))
+    with pytest.raises(SystemExit) as info:
+        G.glutMainLoop()
+    assert info.value.code == 3 and after == []
+    G.glutPostRedisplay()
+    G.glutDisplayFunc(G.glutSwapBuffers)
+    G.glutIdleFunc(None)
+    G.glutMainLoop()  # the loop state was cleaned up
 
 
 def test_keyboard_event_delivered_with_bytes_key():
@@ -296,7 +319,10 @@ def test_exceptions_propagate_and_reset_the_loop():
     G.glutDisplayFunc(display)
     with pytest.raises(ZeroDivisionError):
         G.glutMainLoop()
-    assert not G._state.in_loop
+    G.glutDisplayFunc(G.glutSwapBuffers)
+    G.glutPostRedisplay()
+    G.glutMainLoop()  # left: not "called from inside a GLUT callback"
+    assert len(glut_session.current().frames) == 1
 
 
 def test_idle_that_never_presents_is_bounded(monkeypatch):

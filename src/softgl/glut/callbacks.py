@@ -97,18 +97,6 @@ glutWindowStatusFunc = GLUTCallback("WindowStatus", ("state",))
 glutTimerFunc = GLUTTimerCallback("Timer", ("value",))
 
 
-def _queue_event(window: int, kind: str, *args: Any, modifiers: int = 0) -> None:
-    """Queue an input event for delivery at the next main-loop iteration.
-
-    ``kind`` is a callback type name ("Keyboard", "Special", "Mouse", "Motion",
-    "PassiveMotion", ...); ``args`` are the callback's arguments (keyboard keys
-    as 1-byte ``bytes``, as PyOpenGL passes them). ``modifiers`` is what glutGetModifiers
-    answers during the callback.  The public form: ``softgl.glut.session.current().queue_event``.
-    """
-    from . import session
-
-    session.current().queue_event(window, kind, *args, modifiers=modifiers)
-
 # --------------------------------------------------------------------------- menus (bookkeeping only)
 
 
