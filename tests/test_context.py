@@ -47,12 +47,12 @@ def test_a_failing_queued_draw_names_the_batch_not_the_next_command(monkeypatch)
     from softgl.pipeline import draw
 
     ctx = softgl.Context(4, 4)
-    real = draw.draw_batch
+    real = draw.draw_triangles
 
-    def failing(state, framebuffer, batch):
+    def failing(state, framebuffer, draws):
         raise ValueError("injected")
 
-    monkeypatch.setattr(draw, "draw_batch", failing)
+    monkeypatch.setattr(draw, "draw_triangles", failing)
     GL.glBegin(GL.GL_TRIANGLES)
     for v in [(0, 0), (1, 0), (0, 1)]:
         GL.glVertex2f(*v)
@@ -60,7 +60,7 @@ def test_a_failing_queued_draw_names_the_batch_not_the_next_command(monkeypatch)
     with pytest.raises(DrawError, match="3 GL_TRIANGLES vertices queued") as info:
         GL.glEnable(0x1234)
     assert not isinstance(info.value, GLError)
-    monkeypatch.setattr(draw, "draw_batch", real)
+    monkeypatch.setattr(draw, "draw_triangles", real)
     with pytest.raises(GLError):              # the next command reports its own error again
         GL.glEnable(0x1234)
     _clear_current(1.0)

@@ -2,6 +2,8 @@
 state."""
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import operator
 
 import numpy as np
@@ -10,6 +12,9 @@ from .compat import core
 from .compat.errors import DrawError
 from .compat.gl_lists import ListNames
 from .framebuffer import Framebuffer
+from .pipeline.draw import Matrices, batchable, draw_batch, draw_batches
+from .pipeline.records import merge_batches, used_rows
+from .pipeline.transform import homogeneous
 from .state.context import GLState
 
 
@@ -35,7 +40,7 @@ class Context:
         self._framebuffer = Framebuffer(width, height, depth=_flag("depth", depth),
                                         stencil=_flag("stencil", stencil), alpha=_flag("alpha", alpha))
         self.double_buffered = _flag("double_buffered", double_buffered)
-        self.pending: list = []        # immediate-mode batches not yet drawn (see submit)
+        self.pending: list[Recorded] = []  # draws not yet executed (see draw, submit)
         self.error = 0                 # the GL error flag (section 2.5)
         self.in_begin_end = False
         self.checks_suspended = False  # PyOpenGL does not check errors between glBegin and glEnd
@@ -64,12 +69,23 @@ class Context:
         return self._framebuffer.height
 
     def draw(self, batch) -> None:
-        """Send a vertex batch down the pipeline (or into the feedback buffer) now."""
-        from .compat.gl_feedback import record_feedback
-        from .pipeline.draw import draw_batch
+        """Send a vertex batch down the pipeline (or into the feedback buffer).
 
+        A draw of filled Gouraud / flat triangles is recorded with the matrices current now and
+        executed at the next flush, together with the draws recorded after it (any GL command
+        that changes other state, reads pixels or finishes a frame flushes first, so every
+        recorded draw sees the state of its call); any other draw runs now."""
+        batch = used_rows(batch)
+        if len(batch.positions) <= RECORD_LIMIT and batchable(self.state, batch):
+            self.pending.append(Recorded(_owned(batch), _matrices(self.state), None))
+            return
         self.flush()
-        for primitives in draw_batch(self.state, self._framebuffer, batch):
+        self._draw_now(batch)
+
+    def _draw_now(self, batch, matrices=None) -> None:
+        from .compat.gl_feedback import record_feedback
+
+        for primitives in draw_batch(self.state, self._framebuffer, batch, matrices):
             record_feedback(self, primitives)
 
     def submit(self, batch, vertex_size: int) -> None:
@@ -77,31 +93,43 @@ class Context:
         GL_QUADS pairs with no state change between them form one draw (Mesa splits all the
         quads of a draw the same way, depending on whether any of its vertices needs
         clipping); any other GL command draws the queue first (flush)."""
-        key = (batch.mode, vertex_size)
         if batch.mode not in ("triangles", "quads") or batch.materials is not None \
                 or batch.edge_flags is not None:
             self.draw(batch)
             return
-        if self.pending and self._pending_key != key:
-            self.flush()
-        self._pending_key = key
-        self.pending.append(batch)
+        self.pending.append(Recorded(batch, _matrices(self.state), (batch.mode, vertex_size)))
 
     def flush(self) -> None:
-        """Draw the queued immediate-mode batches as one draw."""
+        """Execute the recorded draws, in order: consecutive glBegin/glEnd batches of one
+        mode under the same matrices merged into one draw (submit), then the triangle draws
+        in one pass of the pipeline (pipeline/draw.draw_batches)."""
         if not self.pending:
             return
-        from .pipeline.records import merge_batches
-
-        batches, self.pending = self.pending, []
-        batch = merge_batches(batches) if len(batches) > 1 else batches[0]
+        recorded, self.pending = self.pending, []
+        draws = []
+        i = 0
+        while i < len(recorded):
+            j = i + 1
+            if recorded[i].merge_key is not None:
+                while j < len(recorded) and recorded[j].merge_key == recorded[i].merge_key \
+                        and _same(recorded[j].matrices, recorded[i].matrices):
+                    j += 1
+            run = [r.batch for r in recorded[i:j]]
+            draws.append((merge_batches(run) if len(run) > 1 else run[0], recorded[i].matrices))
+            i = j
         try:
-            self.draw(batch)
+            if self.state.render_mode == "render":
+                draw_batches(self.state, self._framebuffer, draws)
+            else:
+                for batch, matrices in draws:
+                    self._draw_now(batch, matrices)
         except Exception as exc:
             # Drawing raises for no input (the GL errors were found at the calls); should it
             # fail, say whose primitives failed rather than blame the command that drew them.
-            raise DrawError(f"softgl could not draw the {len(batch.positions)} GL_{batch.mode.upper()} "
-                            f"vertices queued by earlier glBegin/glEnd pairs ({type(exc).__name__}: {exc}); "
+            n = sum(len(b.positions) for b, _ in draws)
+            modes = ", ".join(sorted({f"GL_{b.mode.upper()}" for b, _ in draws}))
+            raise DrawError(f"softgl could not draw the {n} {modes} vertices queued by earlier draws "
+                            f"({type(exc).__name__}: {exc}); "
                             "they are dropped, and the command that drew them was not executed") from exc
 
     def make_current(self) -> "Context":
@@ -132,6 +160,37 @@ class Context:
         previous = self._previous.pop() if self._previous else None
         if core.get_current_or_none() is self:
             core.make_current(previous)
+
+
+# Draws of at most this many vertices are recorded (their arrays copied, GL reads them at the
+# call, section 2.8); larger ones run at once on the application's arrays.
+RECORD_LIMIT = 1 << 14
+
+
+class Recorded(NamedTuple):
+    """A draw waiting in Context.pending: its batch, the matrices of its call, and for
+    glBegin/glEnd batches the (mode, vertex size) that consecutive ones merge on (else None)."""
+    batch: object
+    matrices: tuple        # pipeline.draw.Matrices
+    merge_key: tuple | None
+
+
+def _matrices(state: GLState) -> Matrices:
+    return Matrices(state.modelview.top, state.projection.top)
+
+
+def _same(a, b) -> bool:
+    """The same matrix objects (a matrix on the stacks is replaced, never changed in place)."""
+    return a.modelview is b.modelview and a.projection is b.projection
+
+
+def _owned(batch):
+    """The batch with its own copies of the arrays the application may change after the call."""
+    positions = homogeneous(batch.positions)          # a new (N, 4) float64 array, or the batch's own
+    return batch._replace(positions=positions.copy() if positions is batch.positions else positions,
+                          normals=np.array(batch.normals, np.float64),
+                          colors=np.array(batch.colors),
+                          elements=None if batch.elements is None else np.array(batch.elements))
 
 
 def _flag(name: str, value) -> bool:

@@ -65,7 +65,7 @@ def test_indexed_path_equals_stage_by_stage_path(seed):
     batch = _batch(rng, mode, 60, indexed=seed % 2 == 0)
     state = ctx.state
     fast, slow = Framebuffer(48, 40), Framebuffer(48, 40)
-    draw_triangles(state, fast, batch)
+    draw_triangles(state, fast, [(batch, None)])
     for triangles in screen_triangles(state, batch):
         rasterize(triangles, slow, state.raster)
     np.testing.assert_array_equal(fast.color, slow.color)
@@ -264,3 +264,86 @@ def test_random_cubes_across_clip_planes_draw_like_mesa():
 
     require_mesa()
     assert_images_match(render_softgl(_random_cubes, 64, 48), render_mesa(_random_cubes, 64, 48), "random_cubes")
+
+
+GL_MODES = {"triangles": GL.GL_TRIANGLES, "triangle_strip": GL.GL_TRIANGLE_STRIP, "triangle_fan": GL.GL_TRIANGLE_FAN,
+            "quads": GL.GL_QUADS, "quad_strip": GL.GL_QUAD_STRIP, "polygon": GL.GL_POLYGON,
+            "lines": GL.GL_LINES, "points": GL.GL_POINTS}
+
+
+def _random_program(rng: np.random.Generator, after_each_call) -> None:
+    """Many small draws (glDrawElements, glDrawArrays, glBegin/glEnd) under their own
+    glPushMatrix / glTranslatef / glRotatef, with now and then a state change, a draw that takes
+    another route (lines, points, glPolygonMode) and an application array changed in place
+    right after the draw that used it; after_each_call() runs after every GL call."""
+    GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+    GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
+    for _ in range(int(rng.integers(10, 30))):
+        GL.glPushMatrix()
+        GL.glTranslatef(*rng.uniform(-1.2, 1.2, 3))
+        GL.glRotatef(rng.uniform(0, 360), *rng.normal(size=3))
+        after_each_call()
+        kind = rng.random()
+        mode = MODES[int(rng.integers(len(MODES)))] if kind < 0.9 else ("lines", "points")[int(rng.integers(2))]
+        n = int(rng.integers(3, 14))
+        positions = rng.uniform(-0.7, 0.7, (n, 3)).astype(np.float32)
+        normals = rng.normal(size=(n, 3)).astype(np.float32)
+        if rng.random() < 0.4:
+            GL.glBegin(GL_MODES[mode])
+            for p, q in zip(positions, normals):
+                GL.glNormal3f(*q)
+                GL.glVertex3f(*p)
+            GL.glEnd()
+        else:
+            GL.glVertexPointer(3, GL.GL_FLOAT, 0, positions)
+            GL.glNormalPointer(GL.GL_FLOAT, 0, normals)
+            if rng.random() < 0.5:
+                elements = rng.integers(0, n, 2 * n).astype(np.uint32)
+                GL.glDrawElements(GL_MODES[mode], len(elements), GL.GL_UNSIGNED_INT, elements)
+                after_each_call()
+                elements[:] = 0                        # GL read the indices at the call
+            else:
+                GL.glDrawArrays(GL_MODES[mode], 0, n)
+                after_each_call()
+            positions[:] = 9.0                         # ... and the vertices
+        after_each_call()
+        GL.glPopMatrix()
+        after_each_call()
+        change = rng.random()
+        if change < 0.04:
+            GL.glShadeModel(GL.GL_FLAT if rng.random() < 0.5 else GL.GL_SMOOTH)
+        elif change < 0.08:
+            (GL.glEnable if rng.random() < 0.5 else GL.glDisable)(GL.GL_LIGHTING)
+        elif change < 0.11:
+            GL.glColor3f(*rng.uniform(0, 1, 3))
+        elif change < 0.13:
+            GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE if rng.random() < 0.5 else GL.GL_FILL)
+        elif change < 0.15:
+            GL.glMatrixMode(GL.GL_PROJECTION)
+            GL.glTranslatef(*rng.uniform(-0.2, 0.2, 2), 0.0)
+            GL.glMatrixMode(GL.GL_MODELVIEW)
+        after_each_call()
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_recorded_draws_equal_drawing_each_call_at_once(seed):
+    """Context records small triangle draws (with their matrices) and executes them together
+    at the next flush: the image and depth buffer are bit-identical to flushing after every
+    GL call, whatever the draws, matrices, state changes and routes in between."""
+    images = []
+    for each_call in (True, False):
+        rng = np.random.default_rng(seed)
+        ctx = _scene(rng, flat=seed % 3 == 0, two_side=seed % 2 == 1,
+                     cull=[None, GL.GL_BACK][seed % 2], ccw=seed % 4 != 3)
+        GL.glEnable(GL.GL_LIGHT1)
+        GL.glLightfv(GL.GL_LIGHT1, GL.GL_POSITION, [0.5, -0.5, -2.0, 1.0])
+        GL.glLightf(GL.GL_LIGHT1, GL.GL_SPOT_CUTOFF, 40.0)
+        GL.glLightfv(GL.GL_LIGHT1, GL.GL_SPOT_DIRECTION, [0.0, 0.0, -1.0])
+        recorded: list[int] = []
+        _random_program(rng, ctx.flush if each_call else (lambda: recorded.append(len(ctx.pending))))
+        if not each_call:
+            assert max(recorded) > 2      # draws were recorded across matrix changes (the test's point)
+        images.append((ctx.framebuffer.color.copy(), ctx.framebuffer.depth.copy()))
+    np.testing.assert_array_equal(images[0][0], images[1][0])
+    np.testing.assert_array_equal(images[0][1], images[1][1])
+    assert images[0][0].any()

@@ -20,57 +20,57 @@ def _from_gl(m, dtype=np.float64) -> np.ndarray:
     return exactly(m, 16).astype(dtype).astype(np.float64).reshape(4, 4).T
 
 
-@command
+@command(flushes=False)
 def glMatrixMode(ctx, mode):
     ctx.state.matrix_mode = lookup(MATRIX_MODES, mode, "bad matrix mode")
 
 
-@command
+@command(flushes=False)
 def glLoadIdentity(ctx):
     ctx.state.current_matrix_stack.top = np.eye(4)
 
 
-@command
+@command(flushes=False)
 def glLoadMatrixf(ctx, m):
     ctx.state.current_matrix_stack.top = _from_gl(m, np.float32)
 
 
-@command
+@command(flushes=False)
 def glLoadMatrixd(ctx, m):
     ctx.state.current_matrix_stack.top = _from_gl(m)
 
 
-@command
+@command(flushes=False)
 def glMultMatrixf(ctx, m):
     ctx.state.current_matrix_stack.multiply(_from_gl(m, np.float32))
 
 
-@command
+@command(flushes=False)
 def glMultMatrixd(ctx, m):
     ctx.state.current_matrix_stack.multiply(_from_gl(m))
 
 
-@command
+@command(flushes=False)
 def glLoadTransposeMatrixf(ctx, m):
     ctx.state.current_matrix_stack.top = _from_gl(m, np.float32).T
 
 
-@command
+@command(flushes=False)
 def glLoadTransposeMatrixd(ctx, m):
     ctx.state.current_matrix_stack.top = _from_gl(m).T
 
 
-@command
+@command(flushes=False)
 def glMultTransposeMatrixf(ctx, m):
     ctx.state.current_matrix_stack.multiply(_from_gl(m, np.float32).T)
 
 
-@command
+@command(flushes=False)
 def glMultTransposeMatrixd(ctx, m):
     ctx.state.current_matrix_stack.multiply(_from_gl(m).T)
 
 
-@command
+@command(flushes=False)
 def glPushMatrix(ctx):
     stack = ctx.state.current_matrix_stack
     if stack.depth >= stack.max_depth:
@@ -78,7 +78,7 @@ def glPushMatrix(ctx):
     stack.push()
 
 
-@command
+@command(flushes=False)
 def glPopMatrix(ctx):
     stack = ctx.state.current_matrix_stack
     if stack.depth <= 1:
@@ -92,37 +92,37 @@ def _f32(*values):
         return np.array(values, np.float64).astype(np.float32).tolist()
 
 
-@command
+@command(flushes=False)
 def glTranslatef(ctx, x, y, z):
     ctx.state.current_matrix_stack.multiply(matrices.translation(*_f32(x, y, z)))
 
 
-@command
+@command(flushes=False)
 def glTranslated(ctx, x, y, z):
     ctx.state.current_matrix_stack.multiply(matrices.translation(float(x), float(y), float(z)))
 
 
-@command
+@command(flushes=False)
 def glScalef(ctx, x, y, z):
     ctx.state.current_matrix_stack.multiply(matrices.scaling(*_f32(x, y, z)))
 
 
-@command
+@command(flushes=False)
 def glScaled(ctx, x, y, z):
     ctx.state.current_matrix_stack.multiply(matrices.scaling(float(x), float(y), float(z)))
 
 
-@command
+@command(flushes=False)
 def glRotatef(ctx, angle, x, y, z):
     ctx.state.current_matrix_stack.multiply(matrices.rotation(*_f32(angle, x, y, z)))
 
 
-@command
+@command(flushes=False)
 def glRotated(ctx, angle, x, y, z):
     ctx.state.current_matrix_stack.multiply(matrices.rotation(float(angle), float(x), float(y), float(z)))
 
 
-@command
+@command(flushes=False)
 def glFrustum(ctx, left, right, bottom, top, near, far):
     l, r, b, t, n, f = map(float, (left, right, bottom, top, near, far))
     # Section 2.11.2: n, f must be positive, and no side may have zero extent. Tested on the
@@ -134,7 +134,7 @@ def glFrustum(ctx, left, right, bottom, top, near, far):
     ctx.state.current_matrix_stack.multiply(matrices.frustum(l, r, b, t, n, f))
 
 
-@command
+@command(flushes=False)
 def glOrtho(ctx, left, right, bottom, top, near, far):
     l, r, b, t, n, f = map(float, (left, right, bottom, top, near, far))
     # As glFrustum: -1e39 and -inf are the same GLfloat, so glOrtho(-1e39, -inf, ...) is an error.

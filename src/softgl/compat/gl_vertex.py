@@ -14,7 +14,7 @@ from ..pipeline.lighting import material_arrays
 from ..pipeline.records import PRIMITIVE_MODES, VertexBatch
 from ..pipeline.transform import homogeneous
 from . import core, errors
-from .convert import SUFFIX_TYPES, c_array, c_arguments, c_value, exactly, real, reals, signed_to_float, unsigned_to_float, vector
+from .convert import SUFFIX_TYPES, c_array, c_arguments, c_value, exactly, real, signed_to_float, unsigned_to_float, vector
 from .core import command, invalid_enum, invalid_value, lookup
 from .enums import CONSTANTS as C
 from .enums import table
@@ -191,7 +191,7 @@ def _to_float(suffix: str, vector_form: bool):
     convert.exactly read), integers mapped by table 2.9."""
     codes = SUFFIX_TYPES[suffix] * 4
     if suffix in ("f", "d"):
-        return reals
+        return lambda values: c_arguments(codes, tuple(values))
     bits, signed = _INT_TYPES[suffix]
     to_float = signed_to_float if signed else unsigned_to_float
     if vector_form:
@@ -203,7 +203,7 @@ def _coordinates(suffix: str):
     """Vertex coordinates as ctypes accepts them (a wrong type raises ArgumentError); float
     coordinates are kept in double precision, integers as ctypes wraps them."""
     if suffix in ("f", "d"):
-        return lambda *values: reals(values)
+        return lambda *values: tuple(real(v, i + 1) for i, v in enumerate(values))
     codes = SUFFIX_TYPES[suffix] * 4
     return lambda *values: c_arguments(codes, values)
 
@@ -231,7 +231,7 @@ def _make_normal(suffix: str, vector_form: bool):
     convert = _to_float(suffix, vector_form)
     if vector_form:
         def f(v, *_ignored):
-            _set_normal(convert(exactly(v, 3).tolist()))
+            _set_normal(convert(exactly(v, 3)))
     elif suffix in ("f", "d"):
         def f(nx, ny, nz, *_ignored):
             _set_normal((real(nx, 1), real(ny, 2), real(nz, 3)))
@@ -245,7 +245,7 @@ def _make_color(n: int, suffix: str, vector_form: bool):
     convert = _to_float(suffix, vector_form)
     if vector_form:
         def f(v, *_ignored):
-            c = convert(exactly(v, n).tolist())
+            c = convert(exactly(v, n))
             _set_color(c if n == 4 else c + (1.0,))
     elif n == 3:
         def f(red, green, blue, *_ignored):
@@ -327,7 +327,7 @@ class PointerSource:
             data = np.frombuffer(data, dtype=dtype)
         elif isinstance(data, (list, tuple)):
             # PyOpenGL converts a Python sequence once, when the pointer is set.
-            data = c_array(data, dtype)
+            data = np.frombuffer(c_array(data, dtype), dtype=dtype)
         elif not isinstance(data, (np.ndarray, ctypes.Array)):
             data = _array_of(data)
         self.data = data
@@ -373,23 +373,6 @@ def _array_of(data) -> np.ndarray:
     return arr
 
 
-def _pointer_as_passed(gl_type, pointer):
-    """What PyOpenGL's gl*Pointer returns, also when GL refuses the call: the array it passed
-    (a sequence as a ctypes array of the type, a numpy array converted to the type)."""
-    types = GL_TYPES.get(gl_type)
-    if types is None or pointer is None:
-        return None if types is None else pointer
-    if isinstance(pointer, (list, tuple)):
-        return c_array(pointer, types[0])
-    if isinstance(pointer, np.ndarray):
-        return pointer.astype(types[0], copy=False)
-    return pointer
-
-
-def _pointer_result(type_index: int):
-    return lambda args: _pointer_as_passed(args[type_index], args[-1]) if len(args) > type_index + 2 else None
-
-
 def _pointer(ctx, name, size, gl_type, stride, pointer, sizes, types, normalized):
     if int(size) not in sizes:
         raise invalid_value(f"size must be one of {sizes}")
@@ -401,30 +384,27 @@ def _pointer(ctx, name, size, gl_type, stride, pointer, sizes, types, normalized
     array = getattr(ctx.state.client, name)
     array.size = int(size)
     array.data = source
-    if isinstance(pointer, (list, tuple)):
-        return source.data   # the ctypes array the sequence became, as PyOpenGL's
-    return _pointer_as_passed(gl_type, pointer)
 
 
-@command(inside_begin_end=True, error_result=_pointer_result(1))
+@command(inside_begin_end=True, flushes=False)
 def glVertexPointer(ctx, size, type, stride, pointer):
-    return _pointer(ctx, "vertex", size, type, stride, pointer, (2, 3, 4), VERTEX_TYPES, False)
+    _pointer(ctx, "vertex", size, type, stride, pointer, (2, 3, 4), VERTEX_TYPES, False)
 
 
-@command(inside_begin_end=True, error_result=_pointer_result(0))
+@command(inside_begin_end=True, flushes=False)
 def glNormalPointer(ctx, type, stride, pointer):
-    return _pointer(ctx, "normal", 3, type, stride, pointer, (3,), NORMAL_TYPES, True)
+    _pointer(ctx, "normal", 3, type, stride, pointer, (3,), NORMAL_TYPES, True)
 
 
-@command(inside_begin_end=True, error_result=_pointer_result(1))
+@command(inside_begin_end=True, flushes=False)
 def glColorPointer(ctx, size, type, stride, pointer):
-    return _pointer(ctx, "color", size, type, stride, pointer, (3, 4), COLOR_TYPES, True)
+    _pointer(ctx, "color", size, type, stride, pointer, (3, 4), COLOR_TYPES, True)
 
 
-@command(inside_begin_end=True, error_result=_pointer_result(1))
+@command(inside_begin_end=True)
 def glTexCoordPointer(ctx, size, type, stride, pointer):
     # Stored (glGet answers) but unused: softgl does no texturing (docs/CONFORMANCE.md).
-    return _pointer(ctx, "texture_coord", size, type, stride, pointer, (1, 2, 3, 4), VERTEX_TYPES, False)
+    _pointer(ctx, "texture_coord", size, type, stride, pointer, (1, 2, 3, 4), VERTEX_TYPES, False)
 
 
 def _typed_pointer(kind: str, gl_type_name: str):
@@ -487,7 +467,7 @@ def _bytes_from(pointer, offset: int):
     return memoryview(pointer).cast("B")[offset:]
 
 
-@command(inside_begin_end=True, error_result=lambda args: args[2] if len(args) > 2 else None)
+@command(inside_begin_end=True)
 def glInterleavedArrays(ctx, format, stride, pointer):
     """glInterleavedArrays(format, stride, pointer): GL 2.1 section 2.8, tables 2.5 and 2.6.
     Returns pointer, as PyOpenGL."""
@@ -542,12 +522,12 @@ def glGetPointerv(ctx, pname, params=None):
     return np.uint64(np.frombuffer(data, np.uint8).ctypes.data)   # bytes-like
 
 
-@command(inside_begin_end=True)
+@command(inside_begin_end=True, flushes=False)
 def glEnableClientState(ctx, cap):
     _client_state(ctx, cap, True)
 
 
-@command(inside_begin_end=True)
+@command(inside_begin_end=True, flushes=False)
 def glDisableClientState(ctx, cap):
     _client_state(ctx, cap, False)
 
@@ -597,14 +577,12 @@ def _array_batch(ctx, mode: str, first: int, count: int, elements: np.ndarray | 
     return VertexBatch(mode, positions, normals, colors, elements=elements)
 
 
-@command
+@command(flushes=False)   # Context.draw flushes unless it records the draw
 def glDrawArrays(ctx, mode, first, count):
-    # Of two faults, a negative first or count is reported before a bad mode, as Mesa does
-    # (section 2.5 does not order them).
+    mode = lookup(BEGIN_MODES, mode, "bad primitive mode")
     first, count = int(first), int(count)
     if count < 0 or first < 0:
         raise invalid_value("negative first or count")
-    mode = lookup(BEGIN_MODES, mode, "bad primitive mode")
     batch = _array_batch(ctx, mode, first, count, None)
     if batch is not None and count:
         _draw_or_record(ctx, batch)
@@ -634,15 +612,16 @@ def _indices_as_passed(type, indices):
     return _array_of(indices).astype(dtype, copy=False).ravel()
 
 
-@command(error_result=lambda args: _indices_as_passed(*args[2:4]) if len(args) >= 4 else None)
+@command(flushes=False,   # Context.draw flushes unless it records the draw
+         error_result=lambda args: _indices_as_passed(*args[2:4]) if len(args) >= 4 else None)
 def glDrawElements(ctx, mode, count, type, indices):
     """glDrawElements(mode, count, type, indices): GL 2.1 section 2.8. Returns the indices as
     PyOpenGL does (see _indices_as_passed)."""
     indices = _indices_as_passed(type, indices)
-    if count < 0:   # reported before a bad mode or type, as Mesa does (see glDrawArrays)
-        raise invalid_value("negative count")
     mode = lookup(BEGIN_MODES, mode, "bad primitive mode")
     dtype = lookup(INDEX_TYPES, type, "type must be GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_UNSIGNED_INT")
+    if count < 0:
+        raise invalid_value("negative count")
     if indices is None:
         idx = np.zeros(0, dtype)   # no index memory: nothing drawn
     elif isinstance(indices, np.ndarray):

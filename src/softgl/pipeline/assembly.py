@@ -11,6 +11,8 @@ a quad-strip quad is split along its v0-v3 diagonal, and a polygon is fanned aro
 """
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from .records import Triangles
@@ -22,8 +24,21 @@ def _empty() -> Triangles:
 
 def assemble_triangles(mode: str, count: int, needs_clipping: bool = False) -> Triangles:
     """Triangles of a `mode` primitive over vertices 0..count-1 (incomplete primitives dropped).
+    For small counts the arrays are shared by every draw of the same mode and count (programs
+    draw the same strips and fans over and over: a sphere's stacks), so callers never change them.
 
     needs_clipping: some vertex of the draw is outside the view volume (only GL_QUADS cares)."""
+    if count <= 4096:
+        return _shared_triangles(mode, count, bool(needs_clipping))
+    return _assemble_triangles(mode, count, needs_clipping)
+
+
+@functools.lru_cache(maxsize=512)
+def _shared_triangles(mode: str, count: int, needs_clipping: bool) -> Triangles:
+    return _assemble_triangles(mode, count, needs_clipping)
+
+
+def _assemble_triangles(mode: str, count: int, needs_clipping: bool) -> Triangles:
     if mode == "triangles":
         t = count // 3
         idx = np.arange(3 * t, dtype=np.int64).reshape(t, 3)

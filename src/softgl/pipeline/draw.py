@@ -30,12 +30,23 @@ from .lighting import clamp_colors, light_batch
 from ..state.raster_state import DEPTH_FUNCS
 from .rasterize import (PhongTriangles, ScreenTriangles, facing, raster_bands, rasterize,
                         rasterize_phong, select_faces)
-from .records import LitColors, VertexBatch
+from .records import LitColors, VertexBatch, rows_of
 from .shading import flat_corners, smooth_corners
-from .transform import clip_from_eye, eye_from_object, eye_normals
+from .transform import clip_from_eye, eye_from_object, eye_normals, homogeneous
 
 TRIANGLE_MODES = ("triangles", "triangle_strip", "triangle_fan", "quads", "quad_strip", "polygon")
 LINE_MODES = ("lines", "line_strip", "line_loop")
+
+
+class Matrices(NamedTuple):
+    """The modelview and projection matrices a draw was issued under (section 2.11: a vertex
+    is transformed by the matrices current when it is specified)."""
+    modelview: np.ndarray
+    projection: np.ndarray
+
+
+def current_matrices(state: GLState) -> Matrices:
+    return Matrices(state.modelview.top, state.projection.top)
 
 
 class ScreenLines(NamedTuple):
@@ -132,12 +143,12 @@ def _screen(state: GLState, clip: np.ndarray, per_vertex: np.ndarray, corners: n
 TRIANGLE_CHUNK = 1 << 16
 
 
-def _transform(state: GLState, batch: VertexBatch):
+def _transform(state: GLState, batch: VertexBatch, matrices: Matrices | None = None):
     """Section 2.11: eye (N, 4) and clip (N, 4) positions, and eye normals (N, 3) when lighting
-    is on (else None)."""
-    modelview = state.modelview.top
+    is on (else None), by `matrices` (None: the current ones)."""
+    modelview, projection = matrices or current_matrices(state)
     eye = eye_from_object(batch.positions, modelview)
-    clip = clip_from_eye(eye, state.projection.top)
+    clip = clip_from_eye(eye, projection)
     normals = eye_normals(batch.normals, modelview, state.normalize, state.rescale_normal) \
         if state.lighting else None
     return eye, clip, normals
@@ -165,12 +176,12 @@ def _lit_vertices(state: GLState, batch: VertexBatch, eye: np.ndarray, normals, 
     return per_vertex, two_sided
 
 
-def screen_triangles(state: GLState, batch: VertexBatch):
+def screen_triangles(state: GLState, batch: VertexBatch, matrices: Matrices | None = None):
     """Run the vertex stages once, then clipping, viewport and facing per chunk of triangles;
     yields ScreenTriangles (or PhongTriangles) in primitive order."""
     if batch.mode not in TRIANGLE_MODES or len(batch.positions) == 0:
         return
-    eye, clip, normals = _transform(state, batch)
+    eye, clip, normals = _transform(state, batch, matrices)
     corners, provoking = _corners(batch, clip)
     corners, provoking = corners.astype(np.int64, copy=False), provoking.astype(np.int64)
 
@@ -222,17 +233,40 @@ def _clipped_pieces(state: GLState, clip, codes, per_vertex, corners, provoking,
             need[source])
 
 
-def draw_triangles(state: GLState, framebuffer: Framebuffer, batch: VertexBatch) -> None:
+def batchable(state: GLState, batch: VertexBatch) -> bool:
+    """Whether a draw takes draw_triangles' route (filled Gouraud / flat triangles, rendered),
+    where many draws recorded under the same state can run as one (draw_triangles)."""
+    return (batch.mode in TRIANGLE_MODES and batch.materials is None and state.render_mode == "render"
+            and not _uses_polygon_mode(state) and not (state.raster.shade_model == "phong" and state.lighting))
+
+
+def draw_triangles(state: GLState, framebuffer: Framebuffer, draws: list[tuple[VertexBatch, Matrices | None]]) -> None:
     """Filled triangles with per-vertex (Gouraud or flat) colours, straight from the lit
     vertices: the rasteriser reads each triangle's corners through its indices and decides
     facing, culling and the face's colours itself (kernels/raster.raster_indexed), so no
-    per-triangle arrays are built. Same result as rasterising screen_triangles()."""
+    per-triangle arrays are built. Same result as rasterising screen_triangles().
+
+    `draws` are draws issued in this order under the same GL state, each with the matrices of
+    its call: each is transformed on its own, then all are lit, projected and rasterised in one
+    pass (every vertex and triangle gets exactly the values it would get drawn alone, and the
+    triangles reach the rasteriser in the same order)."""
     from ..kernels.raster import raster_indexed
 
-    if batch.mode not in TRIANGLE_MODES or len(batch.positions) == 0:
+    draws = [(b, m) for b, m in draws if b.mode in TRIANGLE_MODES and len(b.positions)]
+    if not draws:
         return
-    clip, per_vertex, two_sided, window, codes = _vertex_stage(state, batch)
-    corners, provoking = _corners(batch, clip)
+    clip, per_vertex, two_sided, window, codes = _vertex_stage(state, draws)
+    if len(draws) == 1:
+        corners, provoking = _corners(draws[0][0], clip)
+    else:
+        parts, start = [], 0
+        for batch, _ in draws:
+            n = len(batch.positions)
+            c, p = _corners(batch, clip[start:start + n])
+            parts.append((c.astype(np.int64) + start, p.astype(np.int64) + start))
+            start += n
+        corners = np.concatenate([c for c, _ in parts])
+        provoking = np.concatenate([p for _, p in parts])
     flat = state.raster.shade_model == "flat"
     pieces = _clipped_pieces(state, clip, codes, per_vertex, corners, provoking, flat) \
         if codes.any() else None
@@ -251,38 +285,43 @@ def draw_triangles(state: GLState, framebuffer: Framebuffer, batch: VertexBatch)
 VERTEX_BLOCK = 1 << 15
 
 
-def _vertex_rows(batch: VertexBatch, rows: slice) -> VertexBatch:
-    """The batch's vertices `rows` (per-vertex arrays sliced; no elements)."""
-    n = len(batch.positions)
-
-    def cut(a):
-        return a[rows] if np.ndim(a) and len(a) == n else a
-
-    materials = None if batch.materials is None else tuple(
-        m._replace(**{f: cut(getattr(m, f)) for f in m._fields}) for m in batch.materials)
-    return VertexBatch(batch.mode, batch.positions[rows], batch.normals[rows], batch.colors[rows],
-                       materials=materials)
-
-
-def _vertex_stage(state: GLState, batch: VertexBatch):
-    """Transform, lighting and viewport for every vertex, VERTEX_BLOCK vertices at a time.
+def _vertex_stage(state: GLState, draws: list[tuple[VertexBatch, Matrices | None]]):
+    """Transform (each draw by its own matrices, kernels/transform.py), lighting and viewport for
+    every vertex of the draws, in order; lighting VERTEX_BLOCK vertices at a time.
 
     Returns clip (N, 4), per-vertex colours (see _lit_vertices, compact), whether two-sided,
     window (N, 4) and outcodes (N,)."""
-    n = len(batch.positions)
-    clip = np.empty((n, 4))
-    window = np.empty((n, 4))
-    codes = np.empty(n, np.uint8)
+    from ..kernels.transform import DrawMatrices, VertexFlags, transform
+
+    batches = [b for b, _ in draws]
+    matrices = [m or current_matrices(state) for _, m in draws]
+    if len(draws) == 1:
+        positions, normals, colors = homogeneous(batches[0].positions), batches[0].normals, batches[0].colors
+    else:
+        positions = np.concatenate([homogeneous(b.positions) for b in batches])
+        normals = np.concatenate([b.normals for b in batches])
+        colors = np.concatenate([b.colors for b in batches])
+    n = len(positions)
+    starts = np.zeros(len(draws) + 1, np.int64)
+    np.cumsum([len(b.positions) for b in batches], out=starts[1:])
+    eye, clip, eye_normals = transform(
+        positions, normals,
+        DrawMatrices(starts, np.array([m.modelview for m in matrices]), np.array([m.projection for m in matrices])),
+        VertexFlags(state.normalize, state.rescale_normal))
+    # Lighting reads the eye positions, eye normals and colours (and per-vertex materials, which
+    # only a draw of its own has: batchable).
+    lit_input = VertexBatch("triangles", eye, eye_normals, colors,
+                            materials=batches[0].materials if len(draws) == 1 else None)
+    window, codes = _project(state, clip)
     per_vertex, two_sided = None, False
     for start in range(0, n, VERTEX_BLOCK):
         rows = slice(start, min(n, start + VERTEX_BLOCK))
-        block = batch if n <= VERTEX_BLOCK else _vertex_rows(batch, rows)
-        eye, clip[rows], normals = _transform(state, block)
-        lit, two_sided = _lit_vertices(state, block, eye, normals, compact=True)
+        block = lit_input if n <= VERTEX_BLOCK else rows_of(lit_input, rows)
+        lit, two_sided = _lit_vertices(state, block, block.positions,
+                                       block.normals if state.lighting else None, compact=True)
         if per_vertex is None:
             per_vertex = np.empty((n, lit.shape[1]))
         per_vertex[rows] = lit
-        window[rows], codes[rows] = _project(state, clip[rows])
     return clip, per_vertex, two_sided, window, codes
 
 
@@ -290,11 +329,11 @@ def _chunks(count: int):
     return [slice(start, start + TRIANGLE_CHUNK) for start in range(0, count, TRIANGLE_CHUNK)]
 
 
-def _colour_vertices(state: GLState, batch: VertexBatch):
+def _colour_vertices(state: GLState, batch: VertexBatch, matrices: Matrices | None):
     """Vertex stages shared by lines and points: (clip (N, 4), colours (N, 8), sequence (M,) of
     vertex indices in primitive order). Lines and points are lit with the front material only
     (two-sided lighting is for polygons, section 2.14.1)."""
-    eye, clip, normals = _transform(state, batch)
+    eye, clip, normals = _transform(state, batch, matrices)
     lit = light(state, batch, eye, normals)
     colours = np.concatenate([lit.primary, lit.secondary], axis=1)
     colours[:, 7] = 0.0
@@ -302,10 +341,11 @@ def _colour_vertices(state: GLState, batch: VertexBatch):
     return clip, colours, sequence
 
 
-def screen_lines(state: GLState, batch: VertexBatch, framebuffer_height: int) -> ScreenLines:
+def screen_lines(state: GLState, batch: VertexBatch, framebuffer_height: int,
+                 matrices: Matrices | None = None) -> ScreenLines:
     """Section 3.4: segments of GL_LINES / GL_LINE_STRIP / GL_LINE_LOOP, clipped (section 2.12)
     and mapped with Mesa's float32 viewport transform (lines are sensitive to its last bits)."""
-    clip, colours, sequence = _colour_vertices(state, batch)
+    clip, colours, sequence = _colour_vertices(state, batch, matrices)
     segments, provoking = assemble_lines(batch.mode, len(sequence))
     segments, provoking = sequence[segments], sequence[provoking]
     flat = state.raster.shade_model == "flat"
@@ -321,10 +361,11 @@ def screen_lines(state: GLState, batch: VertexBatch, framebuffer_height: int) ->
     return ScreenLines(np.ascontiguousarray(window), np.ascontiguousarray(var), first[source])
 
 
-def screen_points(state: GLState, batch: VertexBatch, framebuffer_height: int) -> ScreenPoints:
+def screen_points(state: GLState, batch: VertexBatch, framebuffer_height: int,
+                  matrices: Matrices | None = None) -> ScreenPoints:
     """Section 3.3: points (of glPointSize, drawn by kernels/lines.py); a point outside the view
     volume is discarded, whatever its size."""
-    clip, colours, sequence = _colour_vertices(state, batch)
+    clip, colours, sequence = _colour_vertices(state, batch, matrices)
     keep = sequence[clip_points(clip[sequence])]
     window = to_window_f32(clip[keep], state.raster.viewport, state.raster.depth_range, framebuffer_height)
     return ScreenPoints(np.ascontiguousarray(window), np.ascontiguousarray(colours[keep]))
@@ -335,13 +376,14 @@ def _uses_polygon_mode(state: GLState) -> bool:
     return raster.polygon_mode_front != "fill" or raster.polygon_mode_back != "fill"
 
 
-def draw_polygon_mode(state: GLState, framebuffer: Framebuffer, batch: VertexBatch) -> None:
+def draw_polygon_mode(state: GLState, framebuffer: Framebuffer, batch: VertexBatch,
+                      matrices: Matrices | None = None) -> None:
     """Section 3.5.4, glPolygonMode: each polygon drawn as its boundary edges, vertices, or
     filled, by the face it shows, in Mesa's order (pipeline/polygon_mode.py)."""
     from ..kernels.lines import raster_lines, raster_points
     from .polygon_mode import LINE, POINT, mode_runs, polygon_edges
 
-    eye, clip, normals = _transform(state, batch)
+    eye, clip, normals = _transform(state, batch, matrices)
     per_vertex, two_sided = _lit_vertices(state, batch, eye, normals)
     sequence = np.arange(len(batch.positions)) if batch.elements is None else batch.elements
     flags = None if batch.edge_flags is None else batch.edge_flags[sequence]
@@ -379,17 +421,37 @@ def draw_polygon_mode(state: GLState, framebuffer: Framebuffer, batch: VertexBat
                       framebuffer, raster)
 
 
-def draw_batch(state: GLState, framebuffer: Framebuffer, batch: VertexBatch) -> list:
-    """Draw a batch into the framebuffer; in feedback mode draw nothing and return its screen
-    primitives (a list of ScreenTriangles / ScreenLines / ScreenPoints groups).
+def draw_batch(state: GLState, framebuffer: Framebuffer, batch: VertexBatch,
+               matrices: Matrices | None = None) -> list:
+    """Draw a batch into the framebuffer, transformed by `matrices` (None: the current ones);
+    in feedback mode draw nothing and return its screen primitives (a list of ScreenTriangles /
+    ScreenLines / ScreenPoints groups).
 
     NaN and infinite input is legal GL (the primitives it touches are dropped), so numpy's
     floating-point warnings are silenced here rather than shown to the user."""
     with np.errstate(all="ignore"):
-        return _draw_batch(state, framebuffer, batch)
+        return _draw_batch(state, framebuffer, batch, matrices)
 
 
-def _draw_batch(state: GLState, framebuffer: Framebuffer, batch: VertexBatch) -> list:
+def draw_batches(state: GLState, framebuffer: Framebuffer,
+                 draws: list[tuple[VertexBatch, Matrices | None]]) -> None:
+    """Draws recorded in this order under the current state (each with its own matrices),
+    rendered: consecutive batchable ones as one draw_triangles pass, the others one by one."""
+    with np.errstate(all="ignore"):
+        run: list[tuple[VertexBatch, Matrices | None]] = []
+        for batch, matrices in draws:
+            if batchable(state, batch):
+                run.append((batch, matrices))
+                continue
+            if run:
+                draw_triangles(state, framebuffer, run)
+                run = []
+            _draw_batch(state, framebuffer, batch, matrices)
+        if run:
+            draw_triangles(state, framebuffer, run)
+
+
+def _draw_batch(state: GLState, framebuffer: Framebuffer, batch: VertexBatch, matrices: Matrices | None) -> list:
     from ..kernels.lines import raster_lines, raster_points
 
     if len(batch.positions) == 0:
@@ -398,10 +460,10 @@ def _draw_batch(state: GLState, framebuffer: Framebuffer, batch: VertexBatch) ->
     render = state.render_mode == "render"
     if batch.mode in LINE_MODES or batch.mode == "points":
         if batch.mode == "points":
-            prims = screen_points(state, batch, framebuffer.height)
+            prims = screen_points(state, batch, framebuffer.height, matrices)
             draw, width = raster_points, raster.point_size
         else:
-            prims = screen_lines(state, batch, framebuffer.height)
+            prims = screen_lines(state, batch, framebuffer.height, matrices)
             draw, width = raster_lines, raster.line_width
         if render and len(prims.window):
             draw(prims.window, prims.varyings, framebuffer.color, framebuffer.depth,
@@ -409,13 +471,13 @@ def _draw_batch(state: GLState, framebuffer: Framebuffer, batch: VertexBatch) ->
                  bool(raster.depth_mask), np.array(raster.color_mask, np.bool_), float(width))
         return [] if render else [prims]
     if render and _uses_polygon_mode(state):
-        draw_polygon_mode(state, framebuffer, batch)
+        draw_polygon_mode(state, framebuffer, batch, matrices)
         return []
     if render and not (state.raster.shade_model == "phong" and state.lighting):
-        draw_triangles(state, framebuffer, batch)
+        draw_triangles(state, framebuffer, [(batch, matrices)])
         return []
     groups = []
-    for triangles in screen_triangles(state, batch):
+    for triangles in screen_triangles(state, batch, matrices):
         if not render:
             groups.append(triangles)
         elif isinstance(triangles, PhongTriangles):

@@ -70,3 +70,29 @@ def merge_batches(batches: list[VertexBatch]) -> VertexBatch:
     def cat(field):
         return np.concatenate([getattr(b, field)[:len(b.positions) // per * per] for b in keep])
     return VertexBatch(batches[0].mode, cat("positions"), cat("normals"), cat("colors"))
+
+
+def rows_of(batch: VertexBatch, rows: slice) -> VertexBatch:
+    """The batch's vertices `rows` (per-vertex arrays sliced, broadcast ones kept; no elements)."""
+    n = len(batch.positions)
+
+    def cut(a):
+        return a[rows] if np.ndim(a) and len(a) == n else a
+
+    materials = None if batch.materials is None else tuple(
+        m._replace(**{f: cut(getattr(m, f)) for f in m._fields}) for m in batch.materials)
+    return VertexBatch(batch.mode, batch.positions[rows], cut(batch.normals), cut(batch.colors),
+                       materials=materials)
+
+
+def used_rows(batch: VertexBatch) -> VertexBatch:
+    """An indexed batch cut to the vertex rows its elements reach, lowest to highest (the
+    elements rebased), so a draw of a few rows of a large array (freeglut draws a sphere one
+    stack at a time from one array) transforms and lights only those."""
+    elements = batch.elements
+    if elements is None or len(elements) == 0 or batch.edge_flags is not None:
+        return batch
+    low, high = int(elements.min()), int(elements.max()) + 1
+    if low == 0 and high == len(batch.positions):
+        return batch
+    return rows_of(batch, slice(low, high))._replace(elements=elements - elements.dtype.type(low))
