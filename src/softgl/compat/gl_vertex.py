@@ -14,7 +14,7 @@ from ..pipeline.lighting import material_arrays
 from ..pipeline.records import PRIMITIVE_MODES, VertexBatch
 from ..pipeline.transform import homogeneous
 from . import core, errors
-from .convert import SUFFIX_TYPES, c_array, c_arguments, c_value, exactly, real, signed_to_float, unsigned_to_float, vector
+from .convert import SUFFIX_TYPES, c_array, c_arguments, c_value, exactly, real, reals, signed_to_float, unsigned_to_float, vector
 from .core import command, invalid_enum, invalid_value, lookup
 from .enums import CONSTANTS as C
 from .enums import table
@@ -191,7 +191,7 @@ def _to_float(suffix: str, vector_form: bool):
     convert.exactly read), integers mapped by table 2.9."""
     codes = SUFFIX_TYPES[suffix] * 4
     if suffix in ("f", "d"):
-        return lambda values: c_arguments(codes, tuple(values))
+        return reals
     bits, signed = _INT_TYPES[suffix]
     to_float = signed_to_float if signed else unsigned_to_float
     if vector_form:
@@ -203,7 +203,7 @@ def _coordinates(suffix: str):
     """Vertex coordinates as ctypes accepts them (a wrong type raises ArgumentError); float
     coordinates are kept in double precision, integers as ctypes wraps them."""
     if suffix in ("f", "d"):
-        return lambda *values: tuple(real(v, i + 1) for i, v in enumerate(values))
+        return lambda *values: reals(values)
     codes = SUFFIX_TYPES[suffix] * 4
     return lambda *values: c_arguments(codes, values)
 
@@ -231,7 +231,7 @@ def _make_normal(suffix: str, vector_form: bool):
     convert = _to_float(suffix, vector_form)
     if vector_form:
         def f(v, *_ignored):
-            _set_normal(convert(exactly(v, 3)))
+            _set_normal(convert(exactly(v, 3).tolist()))
     elif suffix in ("f", "d"):
         def f(nx, ny, nz, *_ignored):
             _set_normal((real(nx, 1), real(ny, 2), real(nz, 3)))
@@ -245,7 +245,7 @@ def _make_color(n: int, suffix: str, vector_form: bool):
     convert = _to_float(suffix, vector_form)
     if vector_form:
         def f(v, *_ignored):
-            c = convert(exactly(v, n))
+            c = convert(exactly(v, n).tolist())
             _set_color(c if n == 4 else c + (1.0,))
     elif n == 3:
         def f(red, green, blue, *_ignored):
@@ -327,7 +327,7 @@ class PointerSource:
             data = np.frombuffer(data, dtype=dtype)
         elif isinstance(data, (list, tuple)):
             # PyOpenGL converts a Python sequence once, when the pointer is set.
-            data = np.frombuffer(c_array(data, dtype), dtype=dtype)
+            data = c_array(data, dtype)
         elif not isinstance(data, (np.ndarray, ctypes.Array)):
             data = _array_of(data)
         self.data = data
@@ -373,6 +373,23 @@ def _array_of(data) -> np.ndarray:
     return arr
 
 
+def _pointer_as_passed(gl_type, pointer):
+    """What PyOpenGL's gl*Pointer returns, also when GL refuses the call: the array it passed
+    (a sequence as a ctypes array of the type, a numpy array converted to the type)."""
+    types = GL_TYPES.get(gl_type)
+    if types is None or pointer is None:
+        return None if types is None else pointer
+    if isinstance(pointer, (list, tuple)):
+        return c_array(pointer, types[0])
+    if isinstance(pointer, np.ndarray):
+        return pointer.astype(types[0], copy=False)
+    return pointer
+
+
+def _pointer_result(type_index: int):
+    return lambda args: _pointer_as_passed(args[type_index], args[-1]) if len(args) > type_index + 2 else None
+
+
 def _pointer(ctx, name, size, gl_type, stride, pointer, sizes, types, normalized):
     if int(size) not in sizes:
         raise invalid_value(f"size must be one of {sizes}")
@@ -384,27 +401,30 @@ def _pointer(ctx, name, size, gl_type, stride, pointer, sizes, types, normalized
     array = getattr(ctx.state.client, name)
     array.size = int(size)
     array.data = source
+    if isinstance(pointer, (list, tuple)):
+        return source.data   # the ctypes array the sequence became, as PyOpenGL's
+    return _pointer_as_passed(gl_type, pointer)
 
 
-@command(inside_begin_end=True, flushes=False)
+@command(inside_begin_end=True, flushes=False, error_result=_pointer_result(1))
 def glVertexPointer(ctx, size, type, stride, pointer):
-    _pointer(ctx, "vertex", size, type, stride, pointer, (2, 3, 4), VERTEX_TYPES, False)
+    return _pointer(ctx, "vertex", size, type, stride, pointer, (2, 3, 4), VERTEX_TYPES, False)
 
 
-@command(inside_begin_end=True, flushes=False)
+@command(inside_begin_end=True, flushes=False, error_result=_pointer_result(0))
 def glNormalPointer(ctx, type, stride, pointer):
-    _pointer(ctx, "normal", 3, type, stride, pointer, (3,), NORMAL_TYPES, True)
+    return _pointer(ctx, "normal", 3, type, stride, pointer, (3,), NORMAL_TYPES, True)
 
 
-@command(inside_begin_end=True, flushes=False)
+@command(inside_begin_end=True, flushes=False, error_result=_pointer_result(1))
 def glColorPointer(ctx, size, type, stride, pointer):
-    _pointer(ctx, "color", size, type, stride, pointer, (3, 4), COLOR_TYPES, True)
+    return _pointer(ctx, "color", size, type, stride, pointer, (3, 4), COLOR_TYPES, True)
 
 
-@command(inside_begin_end=True)
+@command(inside_begin_end=True, error_result=_pointer_result(1))
 def glTexCoordPointer(ctx, size, type, stride, pointer):
     # Stored (glGet answers) but unused: softgl does no texturing (docs/CONFORMANCE.md).
-    _pointer(ctx, "texture_coord", size, type, stride, pointer, (1, 2, 3, 4), VERTEX_TYPES, False)
+    return _pointer(ctx, "texture_coord", size, type, stride, pointer, (1, 2, 3, 4), VERTEX_TYPES, False)
 
 
 def _typed_pointer(kind: str, gl_type_name: str):
@@ -467,7 +487,7 @@ def _bytes_from(pointer, offset: int):
     return memoryview(pointer).cast("B")[offset:]
 
 
-@command(inside_begin_end=True)
+@command(inside_begin_end=True, error_result=lambda args: args[2] if len(args) > 2 else None)
 def glInterleavedArrays(ctx, format, stride, pointer):
     """glInterleavedArrays(format, stride, pointer): GL 2.1 section 2.8, tables 2.5 and 2.6.
     Returns pointer, as PyOpenGL."""
@@ -579,10 +599,12 @@ def _array_batch(ctx, mode: str, first: int, count: int, elements: np.ndarray | 
 
 @command(flushes=False)   # Context.draw flushes unless it records the draw
 def glDrawArrays(ctx, mode, first, count):
-    mode = lookup(BEGIN_MODES, mode, "bad primitive mode")
+    # Of two faults, a negative first or count is reported before a bad mode, as Mesa does
+    # (section 2.5 does not order them).
     first, count = int(first), int(count)
     if count < 0 or first < 0:
         raise invalid_value("negative first or count")
+    mode = lookup(BEGIN_MODES, mode, "bad primitive mode")
     batch = _array_batch(ctx, mode, first, count, None)
     if batch is not None and count:
         _draw_or_record(ctx, batch)
@@ -618,10 +640,10 @@ def glDrawElements(ctx, mode, count, type, indices):
     """glDrawElements(mode, count, type, indices): GL 2.1 section 2.8. Returns the indices as
     PyOpenGL does (see _indices_as_passed)."""
     indices = _indices_as_passed(type, indices)
+    if count < 0:   # reported before a bad mode or type, as Mesa does (see glDrawArrays)
+        raise invalid_value("negative count")
     mode = lookup(BEGIN_MODES, mode, "bad primitive mode")
     dtype = lookup(INDEX_TYPES, type, "type must be GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_UNSIGNED_INT")
-    if count < 0:
-        raise invalid_value("negative count")
     if indices is None:
         idx = np.zeros(0, dtype)   # no index memory: nothing drawn
     elif isinstance(indices, np.ndarray):
