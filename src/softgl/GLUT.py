@@ -22,9 +22,11 @@ A frame is *presented* at ``glutSwapBuffers`` in a double-buffered window, or at
 ``$SOFTGL_OUT/frame_0001.png``, ``frame_0002.png``, ... (``SOFTGL_OUT`` defaults to
 ``frames/``; an empty value disables writing).  The loop returns when
 ``$SOFTGL_FRAMES`` frames (default 1) have been presented, on
-``glutLeaveMainLoop()``, on ``SystemExit`` raised by a callback, or when nothing
+``glutLeaveMainLoop()``, on ``sys.exit()`` / ``sys.exit(0)`` in a callback, or when nothing
 is pending any more (no idle callback, no timer, no redisplay posted).  Other
-exceptions propagate out of ``glutMainLoop`` after the loop state is cleaned up.
+exceptions -- a ``sys.exit(N)`` with another status too, so the process ends with it
+as freeglut's ``exit(N)`` -- propagate out of ``glutMainLoop`` after the loop state is
+cleaned up.
 
 Clock (``GLUT_ELAPSED_TIME``, timers): ``SOFTGL_CLOCK=virtual`` (default) is a
 deterministic clock in milliseconds since ``glutInit``: it advances by
@@ -66,7 +68,7 @@ module (e.g. a test's ``monkeypatch.setattr(GLUT, "_MAX_ITERATIONS_WITHOUT_FRAME
 ...)``) also sets it in the submodule that uses it.
 
 Differences from freeglut on purpose: ``glutMainLoop`` returns instead of calling
-``exit()``; functions softgl does not implement exist and raise
+``exit()`` (and a callback's ``sys.exit(0)`` returns from it); functions softgl does not implement exist and raise
 ``NotImplementedError("softgl: glutXxx is not implemented")``.
 """
 
