@@ -302,6 +302,11 @@ CASES: list[Case] = [
           ("bad_target", lambda GL, f=fn, t=bad, p=pname: getattr(GL, f)(t, getattr(GL, p)), INVALID_ENUM))],
     Case("isenabled_inside_begin_end", _begin_end(lambda GL: bool(GL.glIsEnabled(GL.GL_LIGHTING))), INVALID_OPERATION,
          spec="2.6.3", compare_value=True, setup=(lambda GL: GL.glEnable(GL.GL_LIGHTING),)),
+    Case("islist_inside_begin_end", _begin_end(lambda GL: int(GL.glIsList(1))), INVALID_OPERATION, spec="2.6.3",
+         compare_value=True, setup=(lambda GL: GL.glNewList(1, GL.GL_COMPILE), lambda GL: GL.glEndList())),
+    Case("genlists_inside_begin_end", _begin_end(lambda GL: int(GL.glGenLists(1))), INVALID_OPERATION, spec="2.6.3",
+         compare_value=True),
+    Case("genlists_negative", lambda GL: int(GL.glGenLists(-1)), INVALID_VALUE, spec="5.4", compare_value=True),
     # -- one call, two faults: section 2.5 does not say which is recorded; softgl reports Mesa's
     Case("drawarrays_bad_mode_negative_count", lambda GL: GL.glDrawArrays(BAD_ENUM, 0, -1), INVALID_VALUE,
          spec="2.5, 2.8 (Mesa's order)"),
