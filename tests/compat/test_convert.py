@@ -113,6 +113,7 @@ WRONG_TYPES = {
     "pixel_storei_float": lambda GL: GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 4.0),
     "edge_flag_none": lambda GL: GL.glEdgeFlag(None),
     "draw_elements_float_indices": lambda GL: GL.glDrawElements(GL.GL_POINTS, 3, GL.GL_UNSIGNED_INT, [0.5, 1, 2]),
+    "vertex_pointer_strings": lambda GL: GL.glVertexPointer(3, GL.GL_FLOAT, 0, ["1", 0, 0] * 3),
     "draw_elements_string_indices": lambda GL: GL.glDrawElements(GL.GL_POINTS, 3, GL.GL_UNSIGNED_INT, ["0", "1", "2"]),
 }
 
