@@ -406,17 +406,17 @@ def _pointer(ctx, name, size, gl_type, stride, pointer, sizes, types, normalized
     return _pointer_as_passed(gl_type, pointer)
 
 
-@command(inside_begin_end=True, error_result=_pointer_result(1))
+@command(inside_begin_end=True, flushes=False, error_result=_pointer_result(1))
 def glVertexPointer(ctx, size, type, stride, pointer):
     return _pointer(ctx, "vertex", size, type, stride, pointer, (2, 3, 4), VERTEX_TYPES, False)
 
 
-@command(inside_begin_end=True, error_result=_pointer_result(0))
+@command(inside_begin_end=True, flushes=False, error_result=_pointer_result(0))
 def glNormalPointer(ctx, type, stride, pointer):
     return _pointer(ctx, "normal", 3, type, stride, pointer, (3,), NORMAL_TYPES, True)
 
 
-@command(inside_begin_end=True, error_result=_pointer_result(1))
+@command(inside_begin_end=True, flushes=False, error_result=_pointer_result(1))
 def glColorPointer(ctx, size, type, stride, pointer):
     return _pointer(ctx, "color", size, type, stride, pointer, (3, 4), COLOR_TYPES, True)
 
@@ -542,12 +542,12 @@ def glGetPointerv(ctx, pname, params=None):
     return np.uint64(np.frombuffer(data, np.uint8).ctypes.data)   # bytes-like
 
 
-@command(inside_begin_end=True)
+@command(inside_begin_end=True, flushes=False)
 def glEnableClientState(ctx, cap):
     _client_state(ctx, cap, True)
 
 
-@command(inside_begin_end=True)
+@command(inside_begin_end=True, flushes=False)
 def glDisableClientState(ctx, cap):
     _client_state(ctx, cap, False)
 
@@ -597,7 +597,7 @@ def _array_batch(ctx, mode: str, first: int, count: int, elements: np.ndarray | 
     return VertexBatch(mode, positions, normals, colors, elements=elements)
 
 
-@command
+@command(flushes=False)   # Context.draw flushes unless it records the draw
 def glDrawArrays(ctx, mode, first, count):
     # Of two faults, a negative first or count is reported before a bad mode, as Mesa does
     # (section 2.5 does not order them).
@@ -634,7 +634,8 @@ def _indices_as_passed(type, indices):
     return _array_of(indices).astype(dtype, copy=False).ravel()
 
 
-@command(error_result=lambda args: _indices_as_passed(*args[2:4]) if len(args) >= 4 else None)
+@command(flushes=False,   # Context.draw flushes unless it records the draw
+         error_result=lambda args: _indices_as_passed(*args[2:4]) if len(args) >= 4 else None)
 def glDrawElements(ctx, mode, count, type, indices):
     """glDrawElements(mode, count, type, indices): GL 2.1 section 2.8. Returns the indices as
     PyOpenGL does (see _indices_as_passed)."""
