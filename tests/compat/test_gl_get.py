@@ -43,3 +43,25 @@ def test_non_colour_floats_round_to_nearest_as_the_spec_says():
     for name, (step, expected) in SPEC_ONLY.items():
         (result,) = softgl_run([step])
         assert np.asarray(result.value).ravel().tolist() == expected, name
+
+
+def test_doubles_beyond_glfloat_read_back_as_inf_without_warnings():
+    """glGetFloatv / glGetLightfv of values softgl keeps in double beyond GLfloat's range: inf, as
+    Mesa (which keeps GLfloats) returns, and no numpy overflow warning (found by the fuzzer)."""
+    import warnings
+
+    from tests.conformance.mesa import mesa_run, require_mesa
+    from tests.conformance.softgl_side import softgl_run
+
+    require_mesa()
+    steps = [lambda GL: GL.glScaled(1e20, 1e20, 1.0), lambda GL: GL.glScaled(1e20, 1.0, 1.0),
+             lambda GL: GL.glGetFloatv(GL.GL_MODELVIEW_MATRIX),
+             lambda GL: GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, [1.0, 1.0, 0.0, 1.0]),
+             lambda GL: GL.glGetLightfv(GL.GL_LIGHT0, GL.GL_POSITION)]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        ours = softgl_run(steps)
+    mesa = mesa_run(steps)
+    for k in (2, 4):
+        assert np.array_equal(np.asarray(ours[k].value, np.float64), np.asarray(mesa[k].value, np.float64),
+                              equal_nan=True), (k, ours[k].value, mesa[k].value)

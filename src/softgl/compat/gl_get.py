@@ -193,7 +193,8 @@ def glGetDoublev(ctx, pname, params=None):
 @command(error_result=_zeros(np.float32))
 def glGetFloatv(ctx, pname, params=None):
     values, kind = _query(ctx, pname)
-    return _shape(values.astype(np.float32), kind)
+    with np.errstate(over="ignore"):   # a double beyond GLfloat's range reads as inf, as in Mesa
+        return _shape(values.astype(np.float32), kind)
 
 
 @command(error_result=_zeros(np.int32))

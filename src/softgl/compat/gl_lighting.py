@@ -123,7 +123,8 @@ def _get_light(ctx, light, pname) -> np.ndarray:
 
 
 def _result(values: np.ndarray, dtype):
-    out = values.astype(dtype)
+    with np.errstate(over="ignore", invalid="ignore"):   # beyond GLfloat's range: inf
+        out = values.astype(dtype)
     return out[0] if out.size == 1 else out
 
 
