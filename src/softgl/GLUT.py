@@ -17,8 +17,7 @@ order), then posted redisplays, then the idle callback -- the order real freeglu
 
 A frame is *presented* at ``glutSwapBuffers`` in a double-buffered window, or at
 ``glFlush``/``glFinish`` in a single-buffered one (through each window context's
-``present_hook``, which softgl.GL's glFlush/glFinish call; a module-level
-``softgl.GL._set_present_hook(fn)`` is used too if softgl.GL grows one).  Each presented frame is written as
+``present_hook``, which softgl.GL's glFlush/glFinish call).  Each presented frame is written as
 ``$SOFTGL_OUT/frame_0001.png``, ``frame_0002.png``, ... (``SOFTGL_OUT`` defaults to
 ``frames/``; an empty value disables writing).  The loop returns when
 ``$SOFTGL_FRAMES`` frames (default 1) have been presented, on
@@ -146,14 +145,14 @@ _PRIVATE: dict[types.ModuleType, tuple[str, ...]] = {
     _constants_mod: ("_DEFAULT_DISPLAY_MODE", "_DEFAULT_FRAME_MS", "_DEFAULT_WINDOW_SIZE", "_DEPTH_BITS", "_Font",
                      "_SCREEN_SIZE", "_SCREEN_SIZE_MM"),
     _state_mod: ("_Clock", "_Menu", "_State", "_Window", "_as_bytes", "_as_str", "_current_window", "_fatal", "_gl",
-                 "_make_current", "_not_implemented", "_program_name", "_release_context", "_require_init",
+                 "_make_current", "_not_implemented", "_program_name", "_require_init",
                  "_state", "_warn"),
     _windows_mod: ("_GEOMETRY", "_GLUT_OPTIONS", "_apply_geometry", "_window_op"),
     _callbacks_mod: ("_menu",),
     _queries_mod: ("_WINDOW_QUERIES", "_window_query"),
     _shapes_mod: ("_shape", "_shapes"),
     _loop_mod: ("_MAX_ITERATIONS_WITHOUT_FRAME", "_call_window", "_display", "_iterate", "_on_context_flush",
-                "_on_gl_flush", "_pending", "_present", "_run"),
+                "_pending", "_present", "_run"),
     _stubs_mod: ("_NOT_IMPLEMENTED",),
 }
 _OWNER: dict[str, types.ModuleType] = {name: mod for mod, names in _PRIVATE.items() for name in names}

@@ -35,15 +35,9 @@ def _present(win: _Window) -> None:
         s.leave = True
 
 
-def _on_gl_flush(*_: Any) -> None:
-    """softgl.GL's present hook: glFlush/glFinish present a single-buffered window."""
-    win = _state.windows.get(_state.current)
-    if win is not None and not win.double_buffered:
-        _present(win)
-
-
 def _on_context_flush(wid: int, *_: Any) -> None:
-    """A window context's present_hook: as :func:`_on_gl_flush` for that window."""
+    """A window context's present_hook (softgl.GL's glFlush/glFinish call it): they present
+    a single-buffered window."""
     win = _state.windows.get(wid)
     if win is not None and not win.double_buffered:
         _present(win)
@@ -64,12 +58,8 @@ def _display(win: _Window) -> None:
     if func is None:
         # freeglut refuses to show a window without a display callback
         _fatal(f"ERROR:  No display callback registered for window {win.id}")
-    before = _session.current().frames_presented
     _make_current(win)
     func()
-    if not _state.has_present_hook and not win.double_buffered and _session.current().frames_presented == before:
-        # softgl.GL cannot tell us about glFlush: present the single-buffered frame ourselves
-        _present(win)
 
 
 def _iterate() -> bool:
@@ -218,22 +208,12 @@ def _run(single: bool) -> None:
     s.event_session = single
     s.leave = False
     s.in_loop = True
-    gl = _gl()
-    set_hook = getattr(gl, "_set_present_hook", None)
-    if not callable(set_hook):
-        set_hook = None
-    else:
-        set_hook(_on_gl_flush)
-    # glFlush/glFinish can present if softgl.GL has the module hook or every context has one
-    s.has_present_hook = set_hook is not None or all(hasattr(w.ctx, "present_hook") for w in s.windows.values())
     if _open_windows():
         try:
             _run_windowed(single)
         finally:
             s.in_loop = False
             s.leave = False
-            if set_hook is not None:
-                set_hook(None)
             if not single:
                 _close_windows()
         return
@@ -277,8 +257,6 @@ def _run(single: bool) -> None:
     finally:
         s.in_loop = False
         s.leave = False
-        if set_hook is not None:
-            set_hook(None)
     if single and session.limit_reached:
         # a program driving its own loop with glutMainLoopEvent cannot be left any other way
         raise FrameLimit()

@@ -84,7 +84,6 @@ class _State:
         self.in_loop = False
         self.leave = False
         self.presented_this_iteration = False
-        self.has_present_hook = False
         self.event_session = False  # frames are being counted across glutMainLoopEvent calls
         # menus (bookkeeping only)
         self.menus: dict[int, _Menu] = {}
@@ -136,7 +135,6 @@ def _reset() -> None:
     for win in list(_state.windows.values()):
         if win.native is not None:
             win.native.destroy()
-        _release_context(win.ctx)
     _state.__dict__.clear()
     _state.__init__()  # type: ignore[misc]
     _session._current = None  # the next glutInit (or session.current()) makes a new one
@@ -186,14 +184,6 @@ def _gl() -> Any:
     from softgl import GL
 
     return GL
-
-
-def _release_context(ctx: Any) -> None:
-    for name in ("destroy", "close", "release"):
-        fn = getattr(ctx, name, None)
-        if callable(fn):
-            fn()
-            return
 
 
 def _as_bytes(value: Any) -> bytes:

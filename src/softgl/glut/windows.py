@@ -9,7 +9,7 @@ from typing import Any, Callable, Sequence
 from . import loop, session
 from .constants import *  # noqa: F401,F403
 from .constants import _DEFAULT_WINDOW_SIZE, _SCREEN_SIZE
-from .state import _Window, _as_bytes, _as_str, _current_window, _fatal, _gl, _make_current, _release_context, _require_init, _state, _warn
+from .state import _Window, _as_bytes, _as_str, _current_window, _fatal, _gl, _make_current, _require_init, _state, _warn
 # --------------------------------------------------------------------------- initialisation
 
 # freeglut's own command-line options (fg_init.c) and whether each takes a value.
@@ -151,9 +151,8 @@ def glutCreateWindow(title: Any) -> int:
     _state.next_window_id += 1
     session.current().windows_created += 1
     win = _Window(wid, _as_str(title), (width, height), _state.init_pos, _state.display_mode, ctx)
-    if hasattr(ctx, "present_hook"):
-        # softgl.Context calls its present_hook from glFlush/glFinish
-        ctx.present_hook = functools.partial(loop._on_context_flush, wid)
+    # softgl.Context calls its present_hook from glFlush/glFinish
+    ctx.present_hook = functools.partial(loop._on_context_flush, wid)
     _state.windows[wid] = win
     _state.current = wid
     if _state.backend is not None:  # on screen: freeglut maps the window now
@@ -172,7 +171,6 @@ def glutDestroyWindow(window: int) -> None:
     if win.native is not None:
         win.native.destroy()
         win.native = None
-    _release_context(win.ctx)
     _state.current = 0
 
 
