@@ -278,6 +278,20 @@ def errors_unread(sequence: Sequence[tuple[str, tuple]]) -> list[bool]:
     return out
 
 
+def indeterminate_after_arrays(sequence: Sequence[tuple[str, tuple]]) -> set[tuple]:
+    """Queries section 2.8 leaves indeterminate: the current normal / colour (and a material
+    following the colour) after a draw from normal / colour arrays. (Mesa leaves them as they
+    were, but sets them from the arrays while compiling GL_COMPILE_AND_EXECUTE.)"""
+    out: set[tuple] = set()
+    for name, args in sequence:
+        if name == "arrays":
+            if args[4]:
+                out.add(("glGetFloatv", "GL_CURRENT_NORMAL"))
+            if args[5]:
+                out |= {("glGetFloatv", "GL_CURRENT_COLOR"), ("glGetMaterialfv",)}
+    return out
+
+
 def finish_steps() -> list:
     """End any primitive and list the sequence left open, then query the state."""
     return [step("glEnd", ()), step("glEndList", ())] + [step(name, args) for name, args in STATE_QUERIES]

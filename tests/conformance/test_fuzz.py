@@ -29,6 +29,7 @@ def _mismatches(sequence) -> list[str]:
     nasty = fuzz.has_nasty_input(sequence)
     compiled = fuzz.compiled_and_executed_primitive(sequence)
     unread = fuzz.errors_unread(sequence)
+    indeterminate = fuzz.indeterminate_after_arrays(sequence)
     names = [f"{n}{tuple(a)!r}" for n, a in sequence] + ["glEnd()", "glEndList()"] + [
         f"{n}{a!r}" for n, a in fuzz.STATE_QUERIES]
     queries = [(n, *a) for n, a in sequence] + [(), ()] + [(n, *a) for n, a in fuzz.STATE_QUERIES]
@@ -53,6 +54,8 @@ def _mismatches(sequence) -> list[str]:
                 continue
             if compiled and (query[:1] in fuzz.COMPILE_AND_EXECUTE_DEVIATIONS
                              or query[:2] in fuzz.COMPILE_AND_EXECUTE_DEVIATIONS):
+                continue
+            if query[:1] in indeterminate or query[:2] in indeterminate:
                 continue
             if nasty and (fuzz.unspecified(m.value, s.value) or fuzz.through_products(query)):
                 continue
