@@ -204,7 +204,18 @@ def _glfw(presenter: Presenter) -> types.ModuleType:
     return tk.build_module(presenter)
 
 
-STANDINS: dict[str, Callable[[Presenter], types.ModuleType]] = {"glfw": _glfw}
+def _pyglet(presenter: Presenter) -> types.ModuleType:
+    from . import pyglet as tk
+
+    if not presenter.headless:
+        presenter.warn("pyglet: softgl run shows no window for pyglet programs yet; the frames are drawn but not "
+                       "shown (--headless --out DIR writes them)")
+    modules = tk.build_modules(presenter)
+    sys.modules.update({k: v for k, v in modules.items() if k != "pyglet"})
+    return modules["pyglet"]
+
+
+STANDINS: dict[str, Callable[[Presenter], types.ModuleType]] = {"glfw": _glfw, "pyglet": _pyglet}
 """Top-level package -> the function making softgl's stand-in for it (the real one is not needed)."""
 
 
@@ -241,6 +252,10 @@ class _Finder(importlib.abc.MetaPathFinder):
     def find_spec(self, fullname: str, path: Any, target: Any = None) -> Optional[importlib.machinery.ModuleSpec]:
         if fullname in UNSUPPORTED or fullname.split(".", 1)[0] == "kivy":
             raise UnsupportedToolkit(fullname, UNSUPPORTED.get(fullname, UNSUPPORTED["kivy"]))
+        top = fullname.split(".", 1)[0]
+        if top in STANDINS and fullname not in STANDINS:
+            raise UnsupportedToolkit(fullname, f"{fullname} (softgl run's {top} has {top}'s window, GL, event and "
+                                               f"clock modules)")
         if fullname in STANDINS:
             presenter = self.registry.presenter
             return importlib.machinery.ModuleSpec(fullname, _StandinLoader(lambda: STANDINS[fullname](presenter)))
