@@ -405,3 +405,30 @@ def test_no_frame_is_the_same_status_whatever_the_output(tmp_path, capsys, out) 
     err = capsys.readouterr().err.splitlines()
     assert len(err) == 1 and err[0].startswith("softgl run: error: no_swap.py presented no frame: ")
     assert not (tmp_path / out).is_file()
+
+
+ENVIRON = '''
+import os, sys
+from OpenGL.GL import *
+from OpenGL.GLUT import *
+def display():
+    glClear(GL_COLOR_BUFFER_BIT)
+    glutSwapBuffers()
+    print(sorted(k for k in os.environ if k.startswith("SOFTGL_") and k != "SOFTGL_COMPILE_NOTICE"))
+glutInit(sys.argv)
+glutCreateWindow(b"environ")
+glutDisplayFunc(display)
+glutMainLoop()
+'''
+
+
+def test_the_run_is_configured_without_environment_variables(tmp_path, capsys, monkeypatch) -> None:
+    # a stray SOFTGL_FRAMES / SOFTGL_OUT in the shell changes nothing: the run installs its own GLUT session
+    monkeypatch.setenv("SOFTGL_FRAMES", "7")
+    monkeypatch.setenv("SOFTGL_OUT", str(tmp_path / "env"))
+    program = tmp_path / "environ.py"
+    program.write_text(ENVIRON)
+    assert main(["run", "--out", str(tmp_path / "f"), str(program)]) == 0
+    assert capsys.readouterr().out.splitlines()[0] == "['SOFTGL_FRAMES', 'SOFTGL_OUT']"  # the shell's, untouched
+    assert sorted(p.name for p in (tmp_path / "f").iterdir()) == ["frame_0001.png"]
+    assert not (tmp_path / "env").exists()
