@@ -55,7 +55,9 @@ def test_keys_and_drags_reach_the_picture_and_the_status_line(headless):
     frames = _frames(headless)
     assert len(frames) == 1  # every event came before the first display; nothing posted since
     assert np.array_equal(frames[0], render_offscreen("sphere", want, W, H))
-    status = G._state.windows[wid].status
+    from softgl.glut.window import status_line
+
+    status = status_line(wid)
     assert status.startswith("sphere | Phong | reflection | lights 1 2 | shininess 64 | object 5,10 | light 10,2 | ")
     assert status.endswith(" ms)") and " fps (" in status
 

@@ -54,7 +54,7 @@ from .constants import (
 from .state import _state, _Window
 
 __all__ = [
-    "display_available", "translate_key", "translate_button", "translate_modifiers", "set_status_line",
+    "display_available", "translate_key", "translate_button", "translate_modifiers", "set_status_line", "status_line",
     "TkBackend", "TkWindow",
 ]
 
@@ -144,6 +144,13 @@ def set_status_line(text: str, window: int = 0) -> None:
     win.status = str(text)
     if win.native is not None:
         win.native.set_status(win.status)
+
+
+def status_line(window: int = 0) -> str:
+    """The window's status line as :func:`set_status_line` last set it ("" if never; ``window``
+    0: the current window)."""
+    win = _state.windows.get(int(window) or _state.current)
+    return win.status if win is not None else ""
 
 
 class TkWindow:
