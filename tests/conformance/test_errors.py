@@ -359,6 +359,15 @@ CASES: list[Case] = [
            spec="6.1.1 (not a GL 2.1 query)") for pname in ("GL_MAJOR_VERSION", "GL_NUM_EXTENSIONS")],
     Case("isenabled_vertex_array_ok", lambda GL: bool(GL.glIsEnabled(GL.GL_VERTEX_ARRAY)), NO_ERROR,
          spec="6.1.1 (table 6.8)", compare_value=True),
+    # -- after a glBegin/glEnd compiled with GL_COMPILE_AND_EXECUTE (see KNOWN_MESA_DEVIATIONS)
+    *[Case(f"compile_and_execute_{name}", call, error, spec="2.14.2, 5.4",
+           setup=(lambda GL: GL.glNewList(64, GL.GL_COMPILE_AND_EXECUTE),
+                  _begin_end(lambda GL: GL.glVertex3f(0.0, 0.0, 0.0),
+                             lambda GL: GL.glMaterialfv(GL.GL_FRONT, GL.GL_DIFFUSE, [1.0, 1.0, 1.0, 1.0]),
+                             mode="GL_QUAD_STRIP")))
+      for name, call, error in (
+          ("material_bad_face", lambda GL: GL.glMaterialf(BAD_ENUM, GL.GL_SHININESS, 5.0), INVALID_ENUM),
+          ("negative_shininess", lambda GL: GL.glMaterialf(GL.GL_FRONT, GL.GL_SHININESS, -5.0), INVALID_VALUE))],
     # -- glClear / glDrawArrays
     Case("clear_bad_bits", lambda GL: GL.glClear(0x00000001), INVALID_VALUE, spec="4.2.3"),
     Case("drawarrays_negative_count", lambda GL: GL.glDrawArrays(GL.GL_TRIANGLES, 0, -1), INVALID_VALUE,
@@ -376,6 +385,14 @@ KNOWN_MESA_DEVIATIONS: list[tuple[str, int, int, str, str]] = [
      "Mesa sets GL_LIGHT_MODEL_AMBIENT to (0.5, 0, 0, 0)"),
     ("materialf_vector_pname", INVALID_ENUM, NO_ERROR, "glMaterialf",
      "Mesa sets GL_DIFFUSE from the scalar plus 3 floats of whatever follows it in memory"),
+    # After a compiled-and-executed glBegin/glEnd with a glMaterial in it, Mesa's glMaterial skips
+    # its face check and calls
+    # a bad shininess an INVALID_OPERATION (as if still between glBegin and glEnd); outside a list
+    # or before the primitive it gives the spec's errors.
+    ("compile_and_execute_material_bad_face", INVALID_ENUM, NO_ERROR, "glMaterialf",
+     "Mesa records and executes the call without an error"),
+    ("compile_and_execute_negative_shininess", INVALID_VALUE, INVALID_OPERATION, "glMaterialf",
+     "Mesa reports INVALID_OPERATION"),
     # GL 2.1 enables client arrays with glEnableClientState only; Mesa's glEnable takes them too.
     ("enable_vertex_array", INVALID_ENUM, NO_ERROR, "glEnable", "Mesa enables the vertex array"),
     # Mesa implements a later GL (its compatibility profile), softgl GL 2.1, which has no such enums.
@@ -490,7 +507,9 @@ def test_error_checking_on_raises_like_pyopengl(case: Case, pyopengl_raised: dic
 
     mirror = pyopengl_raised[case.name]
     if case.name in _DEVIATION:
-        assert mirror is None  # Mesa has no error to raise; the spec names the command
+        mesa_error = _DEVIATION[case.name][2]
+        # Mesa raises its own error or none; the spec names the command
+        assert mirror is None if mesa_error == NO_ERROR else mirror["err"] == mesa_error, mirror
         op = _DEVIATION[case.name][3]
     else:
         assert mirror is not None and mirror["type"] == "GLError", f"PyOpenGL: {mirror}"
