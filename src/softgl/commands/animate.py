@@ -98,5 +98,7 @@ def _run_animate(args: argparse.Namespace, parser: argparse.ArgumentParser) -> i
         write_animation(frames, out, args.fps)
     except MissingExtraError as exc:
         parser.error(f"argument --out: {exc}")
+    finally:
+        frames.close()  # the progress line ends now, before an interruption's message
     print(f"wrote {out} ({args.frames} frames, {width}x{height}, {args.fps:g} fps, scene {scene.name})")
     return 0
