@@ -2,21 +2,13 @@
 
 The rasteriser interpolates the eye-space position, the eye-space normal and the vertex colour
 perspective-correctly (the same coverage, fill rule and plane equations as kernels/raster.py),
-re-normalises the normal, and lights the fragment exactly as pipeline/lighting.py lights a
-vertex: emission, global ambient, per-light ambient/diffuse/specular with attenuation, spot
+re-normalises the normal, and lights the fragment with kernels/lighting.light_point, the
+equation that also lights every vertex: emission, global ambient, per-light ambient/diffuse/specular with attenuation, spot
 cone, local or infinite viewer, half-vector or reflection specular, separate specular colour,
 colour material from the interpolated colour, two-sided lighting (facing from the primitive).
 
 Packed inputs (built by pipeline/shading.py):
-  lights (L, 25) float64, enabled lights only:
-    [0:4] ambient [4:8] diffuse [8:12] specular [12:16] eye position (x/w, y/w, z/w, 1) of a
-    positional light, or unit direction and 0 of a directional one [16:19] unit spot direction
-    [19] spot exponent [20] cos(spot cutoff) [21] is spot (1/0) [22:25] k_c, k_l, k_q
-  materials (2, 17) float64, front then back: [0:4] ambient [4:8] diffuse [8:12] specular
-    [12:16] emission [16] shininess
-  tracked (2, 4) bool: per face, whether ambient / diffuse / specular / emission follow the colour
-  model (8,) float64: [0:4] global ambient, [4] local viewer, [5] separate specular,
-    [6] reflection specular model, [7] unused
+  lights, materials, tracked, model: the lighting state, laid out as in kernels/lighting.py
   varyings (T, 3, 10): eye position xyz, eye normal xyz, colour RGBA
   front (T,) bool: the triangle shows its front face
 """
@@ -27,116 +19,12 @@ import math
 import numba
 import numpy as np
 
+from .lighting import N_LIGHT, light_point
 from .raster import (DEPTH_NEVER, I_PY0, I_PY1, F_IW0, F_IW1, F_IW2, F_L1DX, F_L1DY, F_L2DX,
                      F_L2DY, F_X0, F_Y0, N_FSETUP, N_ISETUP, depth_passes, float_to_unorm8,
                      float_to_unorm24, row_span, setup_triangles, balanced_bands)
 
-N_LIGHT = 25
-N_MATERIAL = 17
 N_PHONG_VARYINGS = 10
-
-
-# A call per fragment would refcount six arrays: inlined. IEEE arithmetic (error_model numpy):
-# legal GL input such as all-zero attenuation gives inf, clamped, not an exception.
-@numba.njit(cache=True, inline="always", error_model="numpy")
-def light_fragment(px, py, pz, nx, ny, nz, color, face, lights, materials, tracked, model, out):
-    """Light one fragment: position p and unit normal n in eye coordinates, `color` (4,) the
-    interpolated colour, `face` 0 front / 1 back. Writes primary RGB+A and secondary RGB into
-    out (7,), each clamped to [0, 1]."""
-    m = materials[face]
-    amb_r, amb_g, amb_b = m[0], m[1], m[2]
-    dif_r, dif_g, dif_b, dif_a = m[4], m[5], m[6], m[7]
-    spe_r, spe_g, spe_b = m[8], m[9], m[10]
-    emi_r, emi_g, emi_b = m[12], m[13], m[14]
-    if tracked[face, 0]:
-        amb_r, amb_g, amb_b = color[0], color[1], color[2]
-    if tracked[face, 1]:
-        dif_r, dif_g, dif_b, dif_a = color[0], color[1], color[2], color[3]
-    if tracked[face, 2]:
-        spe_r, spe_g, spe_b = color[0], color[1], color[2]
-    if tracked[face, 3]:
-        emi_r, emi_g, emi_b = color[0], color[1], color[2]
-    shininess = m[16]
-
-    r = emi_r + amb_r * model[0]
-    g = emi_g + amb_g * model[1]
-    b = emi_b + amb_b * model[2]
-    sr = 0.0
-    sg = 0.0
-    sb = 0.0
-    # Direction to the eye: -p normalised (local viewer) or (0, 0, 1).
-    ex, ey, ez = 0.0, 0.0, 1.0
-    if model[4] != 0.0:
-        length = math.sqrt(px * px + py * py + pz * pz)
-        if length > 0.0:
-            ex, ey, ez = -px / length, -py / length, -pz / length
-    for i in range(lights.shape[0]):
-        lt = lights[i]
-        if lt[15] != 0.0:
-            # VP_pli, normalised as pipeline/lighting.py does (times the inverse length).
-            lx = lt[12] - px
-            ly = lt[13] - py
-            lz = lt[14] - pz
-            d = math.sqrt(lx * lx + ly * ly + lz * lz)
-            inv_d = 1.0 / d if d > 0.0 else 0.0
-            lx, ly, lz = lx * inv_d, ly * inv_d, lz * inv_d
-            if lt[23] == 0.0 and lt[24] == 0.0:
-                att = 1.0 / lt[22]
-            else:
-                att = 1.0 / (lt[22] + lt[23] * d + lt[24] * d * d)
-        else:
-            lx, ly, lz = lt[12], lt[13], lt[14]      # already a unit vector
-            att = 1.0
-        spot = 1.0
-        if lt[21] != 0.0:
-            cos_angle = -(lx * lt[16] + ly * lt[17] + lz * lt[18])
-            if cos_angle >= lt[20]:
-                spot = max(cos_angle, 0.0) ** lt[19]
-            else:
-                spot = 0.0
-        factor = att * spot
-        n_dot_l = nx * lx + ny * ly + nz * lz
-        diffuse = max(n_dot_l, 0.0)
-        r += factor * (amb_r * lt[0] + diffuse * dif_r * lt[4])
-        g += factor * (amb_g * lt[1] + diffuse * dif_g * lt[5])
-        b += factor * (amb_b * lt[2] + diffuse * dif_b * lt[6])
-        # f_i; a black specular colour contributes exactly nothing (skip its pow).
-        if n_dot_l > 0.0 and (spe_r * lt[8] != 0.0 or spe_g * lt[9] != 0.0 or spe_b * lt[10] != 0.0
-                              or not abs(factor) < np.inf):
-            if model[6] != 0.0:
-                # The lecture's R . V with R = 2 (n . L) n - L.
-                cos_s = ((2.0 * n_dot_l * nx - lx) * ex + (2.0 * n_dot_l * ny - ly) * ey
-                         + (2.0 * n_dot_l * nz - lz) * ez)
-            else:
-                hx, hy, hz = lx + ex, ly + ey, lz + ez
-                h = math.sqrt(hx * hx + hy * hy + hz * hz)
-                inv_h = 1.0 / h if h > 0.0 else 0.0
-                cos_s = nx * (hx * inv_h) + ny * (hy * inv_h) + nz * (hz * inv_h)
-            power = max(cos_s, 0.0) ** shininess
-            sr += factor * power * spe_r * lt[8]
-            sg += factor * power * spe_g * lt[9]
-            sb += factor * power * spe_b * lt[10]
-    if model[5] == 0.0:
-        r += sr
-        g += sg
-        b += sb
-        sr = 0.0
-        sg = 0.0
-        sb = 0.0
-    out[0] = _clamp(r)
-    out[1] = _clamp(g)
-    out[2] = _clamp(b)
-    out[3] = _clamp(dif_a)
-    out[4] = _clamp(sr)
-    out[5] = _clamp(sg)
-    out[6] = _clamp(sb)
-
-
-@numba.njit("float64(float64)", cache=True)
-def _clamp(c):
-    if not c > 0.0:       # also NaN -> 0
-        return 0.0
-    return min(c, 1.0)
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -193,7 +81,7 @@ def raster_phong_rows(window, varyings, front, isetup, fsetup, color_buffer, dep
                     nx, ny, nz = sign * nx / length, sign * ny / length, sign * nz / length
                 for k in range(4):
                     color[k] = attr[6 + k]
-                light_fragment(attr[0], attr[1], attr[2], nx, ny, nz, color, face,
+                light_point(attr[0], attr[1], attr[2], nx, ny, nz, color, face,
                                lights, materials, tracked, model, out)
                 if color_mask[0]:
                     color_buffer[py, px, 0] = float_to_unorm8(out[0] + out[4])

@@ -313,6 +313,9 @@ def _vertex_stage(state: GLState, draws: list[tuple[VertexBatch, Matrices | None
     lit_input = VertexBatch("triangles", eye, eye_normals, colors,
                             materials=batches[0].materials if len(draws) == 1 else None)
     window, codes = _project(state, clip)
+    if state.lighting and lit_input.materials is None:
+        per_vertex, two_sided = _lit_by_kernel(state, eye, eye_normals, colors)
+        return clip, per_vertex, two_sided, window, codes
     per_vertex, two_sided = None, False
     for start in range(0, n, VERTEX_BLOCK):
         rows = slice(start, min(n, start + VERTEX_BLOCK))
@@ -323,6 +326,21 @@ def _vertex_stage(state: GLState, draws: list[tuple[VertexBatch, Matrices | None
             per_vertex = np.empty((n, lit.shape[1]))
         per_vertex[rows] = lit
     return clip, per_vertex, two_sided, window, codes
+
+
+def _lit_by_kernel(state: GLState, eye: np.ndarray, normals: np.ndarray, colors: np.ndarray):
+    """Section 2.14.1 per vertex by kernels/lighting.light_vertices (the equation per-pixel Phong
+    also uses): the per-vertex colours of _lit_vertices (compact) and whether two-sided."""
+    from ..kernels.lighting import light_vertices
+    from .shading import pack_lights, pack_materials, pack_model, pack_tracked
+
+    model = state.light_model
+    two_sided, secondary = bool(model.two_side), _has_secondary(state)
+    out = np.empty((len(eye), (8 if secondary else 4) * (2 if two_sided else 1)))
+    light_vertices(eye, normals, np.ascontiguousarray(colors, np.float64), pack_lights(state.lights),
+                   pack_materials(state.front_material, state.back_material), pack_tracked(state.color_material),
+                   pack_model(model), two_sided, secondary, out)
+    return out, two_sided
 
 
 def _chunks(count: int):
