@@ -2,9 +2,8 @@
 state."""
 from __future__ import annotations
 
-from typing import NamedTuple
-
 import operator
+from typing import NamedTuple
 
 import numpy as np
 
@@ -12,8 +11,8 @@ from .compat import core
 from .compat.errors import DrawError
 from .compat.gl_lists import ListNames
 from .framebuffer import Framebuffer
-from .pipeline.draw import Matrices, batchable, draw_batch, draw_batches
-from .pipeline.records import merge_batches, used_rows
+from .pipeline.draw import batchable, current_matrices, draw_batch, draw_batches
+from .pipeline.records import VertexBatch, merge_batches, used_rows
 from .pipeline.transform import homogeneous
 from .state.context import GLState
 
@@ -75,9 +74,10 @@ class Context:
         executed at the next flush, together with the draws recorded after it (any GL command
         that changes other state, reads pixels or finishes a frame flushes first, so every
         recorded draw sees the state of its call); any other draw runs now."""
+        given = batch
         batch = used_rows(batch)
         if len(batch.positions) <= RECORD_LIMIT and batchable(self.state, batch):
-            self.pending.append(Recorded(_owned(batch), _matrices(self.state), None))
+            self.pending.append(Recorded(_owned(batch, given), current_matrices(self.state), None))
             return
         self.flush()
         self._draw_now(batch)
@@ -97,7 +97,7 @@ class Context:
                 or batch.edge_flags is not None:
             self.draw(batch)
             return
-        self.pending.append(Recorded(batch, _matrices(self.state), (batch.mode, vertex_size)))
+        self.pending.append(Recorded(batch, current_matrices(self.state), (batch.mode, vertex_size)))
 
     def flush(self) -> None:
         """Execute the recorded draws, in order: consecutive glBegin/glEnd batches of one
@@ -175,22 +175,21 @@ class Recorded(NamedTuple):
     merge_key: tuple | None
 
 
-def _matrices(state: GLState) -> Matrices:
-    return Matrices(state.modelview.top, state.projection.top)
-
-
 def _same(a, b) -> bool:
     """The same matrix objects (a matrix on the stacks is replaced, never changed in place)."""
     return a.modelview is b.modelview and a.projection is b.projection
 
 
-def _owned(batch):
-    """The batch with its own copies of the arrays the application may change after the call."""
+def _owned(batch, given):
+    """The batch (`given` cut by used_rows) with its own copies of the arrays the application
+    may change after the call (GL reads them at the call, section 2.8)."""
     positions = homogeneous(batch.positions)          # a new (N, 4) float64 array, or the batch's own
-    return batch._replace(positions=positions.copy() if positions is batch.positions else positions,
-                          normals=np.array(batch.normals, np.float64),
-                          colors=np.array(batch.colors),
-                          elements=None if batch.elements is None else np.array(batch.elements))
+    elements = batch.elements
+    if elements is not None and elements is given.elements:    # not already rebased into a new array
+        elements = elements.copy()
+    return VertexBatch(batch.mode, positions.copy() if positions is batch.positions else positions,
+                       np.array(batch.normals, np.float64), np.array(batch.colors), elements=elements,
+                       edge_flags=None if batch.edge_flags is None else batch.edge_flags.copy())
 
 
 def _flag(name: str, value) -> bool:
