@@ -5,6 +5,9 @@ from __future__ import annotations
 
 import contextlib
 import io
+import os
+import subprocess
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterator
@@ -83,12 +86,35 @@ def softgl_frames(toolkit: str, case: Case, out: Path) -> tuple[list[np.ndarray]
     return images, stdout.getvalue()
 
 
-def assert_frames_match(toolkit: str, case: Case, reference: ReferenceRun, tmp_path: Path) -> int:
+def softgl_frames_cli(toolkit: str, case: Case, out: Path) -> tuple[list[np.ndarray], str]:
+    """As :func:`softgl_frames`, through ``softgl run`` in its own process without a display (a
+    toolkit whose application object outlives a run, as Qt's does, gets a process per run as
+    on the command line); the CLI's closing "wrote ..." line is not the program's."""
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY") and not k.startswith("SOFTGL_")}
+    code = "import sys, softgl.commands.run; from softgl.cli import main; sys.exit(main())"
+    argv = [sys.executable, "-c", code, "run", "--frames", str(case.frames), "--fps", repr(case.fps), "--start",
+            repr(case.start), "--out", str(out)]
+    if case.events:
+        argv += ["--events", case.events]
+    proc = subprocess.run([*argv, str(PROGRAMS / toolkit / f"{case.program}.py")], env=env, capture_output=True,
+                          text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    lines = proc.stdout.splitlines(keepends=True)
+    assert lines and lines[-1].startswith("wrote "), proc.stdout
+    images = []
+    for path in sorted(out.glob("frame_*.png")):
+        with Image.open(path) as im:
+            images.append(np.asarray(im.convert("RGB")))
+    return images, "".join(lines[:-1])
+
+
+def assert_frames_match(toolkit: str, case: Case, reference: ReferenceRun, tmp_path: Path,
+                        in_process: bool = True) -> int:
     """Same stdout, frame count and frames (within the GLUT comparison's tolerance) as the
     reference run; returns the total number of differing pixels."""
     real_frames, real_stdout, renderer = reference.result()
     assert "llvmpipe" in renderer or "softpipe" in renderer, renderer
-    ours, our_stdout = softgl_frames(toolkit, case, tmp_path)
+    ours, our_stdout = (softgl_frames if in_process else softgl_frames_cli)(toolkit, case, tmp_path)
     assert our_stdout == real_stdout
     assert len(ours) == len(real_frames) == (case.expect_frames or case.frames)
     differing = 0

@@ -77,6 +77,10 @@ class Presenter(Protocol):
     def limit_reached(self) -> bool:
         """Whether the --frames limit has been presented."""
 
+    @property
+    def events_left(self) -> bool:
+        """Whether scripted events wait for frames not presented yet."""
+
     def elapsed_ms(self) -> int:
         """Virtual milliseconds since --start."""
 
@@ -162,6 +166,10 @@ class RunPresenter:
 
         return bool(s.frames_presented >= s.frame_limit)
 
+    @property
+    def events_left(self) -> bool:
+        return self.headless and bool(self.session.pending)
+
     def elapsed_ms(self) -> int:
         return int(self.session.clock.elapsed_ms())
 
@@ -194,7 +202,26 @@ def _pygame(module: types.ModuleType, presenter: Presenter) -> Callable[[], None
     return tk.take_over(module, presenter)
 
 
-TOOLKITS: dict[str, Patcher] = {"pygame": _pygame}
+def _qt(module: types.ModuleType, presenter: Presenter) -> Callable[[], None]:
+    from . import qt as tk
+
+    saved = os.environ.get("QT_QPA_PLATFORM")
+    if presenter.headless:
+        os.environ["QT_QPA_PLATFORM"] = "offscreen"  # no display needed (read when QApplication is made)
+    undo = tk.take_over(module, presenter)
+
+    def restore() -> None:
+        undo()
+        if saved is None:
+            os.environ.pop("QT_QPA_PLATFORM", None)
+        else:
+            os.environ["QT_QPA_PLATFORM"] = saved
+
+    return restore
+
+
+TOOLKITS: dict[str, Patcher] = {"pygame": _pygame, "PyQt5.QtWidgets": _qt, "PyQt5.QtOpenGL": _qt,
+                                "PyQt6.QtOpenGLWidgets": _qt, "PySide6.QtOpenGLWidgets": _qt}
 """Top-level package -> the function that takes it over (returns the function undoing it)."""
 
 
@@ -261,18 +288,18 @@ class _Finder(importlib.abc.MetaPathFinder):
             return importlib.machinery.ModuleSpec(fullname, _StandinLoader(lambda: STANDINS[fullname](presenter)))
         if fullname not in TOOLKITS:
             return None
-        spec = _real_spec(fullname, self)
+        spec = _real_spec(fullname, path, self)
         if spec is None or spec.loader is None:
             return None
         spec.loader = _Loader(spec.loader, self.registry.take_over)
         return spec
 
 
-def _real_spec(fullname: str, skip: importlib.abc.MetaPathFinder) -> Optional[importlib.machinery.ModuleSpec]:
+def _real_spec(fullname: str, path: Any, skip: importlib.abc.MetaPathFinder) -> Optional[importlib.machinery.ModuleSpec]:
     for finder in sys.meta_path:
         if finder is skip or not hasattr(finder, "find_spec"):
             continue
-        spec = finder.find_spec(fullname, None)
+        spec = finder.find_spec(fullname, path)
         if spec is not None:
             return spec
     return None

@@ -1,0 +1,51 @@
+"""PyQt5 QOpenGLWidget programs under ``softgl run`` (real Qt on the offscreen platform, the GL
+widget drawn by softgl) against the same programs on real Qt (xcb, a real QOpenGLWidget) and
+Mesa llvmpipe under Xvfb (``_reference_qt.py``), with the same virtual clock and scripted
+events: same stdout, same frames.  And headless without a display."""
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+from typing import Iterator
+
+import pytest
+
+from .conftest import PROGRAMS, Case, assert_frames_match, killing, start_references
+
+if not os.environ.get("CI"):
+    pytest.importorskip("PyQt5.QtWidgets", reason="the Qt programs need PyQt5 (pip install PyQt5)")
+
+CASES = [
+    Case("spin_lit", 4),                                                    # QTimer -> update, time.time()
+    # event-driven: keys, text, drag; nothing left after frame 6 ends the run
+    Case("keys_mouse", 7, "2:key:c,3:special:LEFT,4:mouse:left:down:40:30,4:motion:50:35,5:motion:70:20,"
+                          "5:mouse:left:up:70:20,6:special:RIGHT", expect_frames=6),
+    Case("lists", 5),                                                       # display list from initializeGL
+]
+
+
+@pytest.fixture(scope="module")
+def references(xvfb_display: str, tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict]:
+    runs = start_references("qt", CASES, xvfb_display, tmp_path_factory.mktemp("qt"), {})
+    with killing(runs):
+        yield runs
+
+
+@pytest.mark.parametrize("case", CASES, ids=[c.program for c in CASES])
+def test_frames_match_real_qt(case: Case, references: dict, tmp_path: Path) -> None:
+    differing = assert_frames_match("qt", case, references[case.program], tmp_path, in_process=False)
+    assert differing <= case.max_differing  # pixels differing at all, over every frame (as measured)
+
+
+def test_headless_needs_no_display(tmp_path: Path) -> None:
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")
+           and not k.startswith("SOFTGL_")}
+    code = "import sys, softgl.commands.run; from softgl.cli import main; sys.exit(main())"
+    proc = subprocess.run([sys.executable, "-c", code, "run", "--frames", "2", str(PROGRAMS / "qt" / "spin_lit.py")],
+                          cwd=tmp_path, env=env, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.splitlines()[:5] == ["initializeGL", "resizeGL 160 120", "paintGL t=0.0000",
+                                            "paintGL t=0.0333", "exec returned 0"]
+    assert sorted(p.name for p in (tmp_path / "frames").iterdir()) == ["frame_0001.png", "frame_0002.png"]
