@@ -49,3 +49,45 @@ def test_headless_needs_no_display(tmp_path: Path) -> None:
     assert proc.stdout.splitlines()[:5] == ["initializeGL", "resizeGL 160 120", "paintGL t=0.0000",
                                             "paintGL t=0.0333", "exec returned 0"]
     assert sorted(p.name for p in (tmp_path / "frames").iterdir()) == ["frame_0001.png", "frame_0002.png"]
+
+
+def test_window_shows_the_headless_frame(xvfb_display: str, tmp_path: Path) -> None:
+    """With a display and no --headless: the Qt widget shows the frame; its pixels, grabbed
+    from the X server, are the frame the headless run writes."""
+    import time
+
+    import numpy as np
+    from PIL import Image
+
+    from .test_pygame import _cli, _window_screenshot
+
+    program = str(PROGRAMS / "qt" / "shown.py")
+    env = {k: v for k, v in os.environ.items() if not k.startswith("SOFTGL_") and k != "QT_QPA_PLATFORM"}
+    env.update(DISPLAY=xvfb_display)
+    code = "import sys, softgl.commands.run; from softgl.cli import main; sys.exit(main())"
+    proc = subprocess.Popen([sys.executable, "-c", code, "run", program], cwd=tmp_path, env=env, text=True,
+                            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    try:
+        said, window = proc.stdout.readline().split()
+        assert said == "shown"
+        headless = _cli(["--headless", program], tmp_path, env, stdin="\n")
+        assert headless.returncode == 0, headless.stderr
+        with Image.open(tmp_path / "frames" / "frame_0001.png") as im:
+            frame = np.asarray(im.convert("RGB"))
+        # the frame reaches the screen when Qt flushes the widget's backing store after the window is
+        # mapped: look again for a bounded time
+        deadline = time.monotonic() + 10
+        shot = _window_screenshot(xvfb_display, window)
+        while (shot.shape != frame.shape or (shot != frame).any()) and time.monotonic() < deadline:
+            time.sleep(0.1)
+            shot = _window_screenshot(xvfb_display, window)
+        proc.stdin.write("\n")
+        proc.stdin.flush()
+        assert proc.wait(timeout=60) == 0, proc.stderr.read()
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert sorted(p.name for p in (tmp_path / "frames").iterdir()) == ["frame_0001.png"]  # the window wrote none
+    assert shot.shape == frame.shape
+    assert (shot != frame).any(axis=-1).sum() == 0
