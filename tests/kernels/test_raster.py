@@ -547,3 +547,15 @@ def test_balanced_bands_split_the_work_by_hand():
     empty = np.array([[1, 0] + [0] * (R.N_ISETUP - 2)], np.int64)
     b = R.balanced_bands(empty, 100, 4, 1.0)
     assert b[0] == 0 and b[-1] == 100 and (np.diff(b) >= 0).all()
+
+
+def test_depth_func_codes_are_gl_enums_minus_0x200():
+    # Section 4.1.5's comparisons, GL_NEVER (0x0200) .. GL_ALWAYS (0x0207), by name; the
+    # pipeline hands the kernels DepthFunc[name] for the state's glDepthFunc.
+    from softgl import GL
+    from softgl.kernels.raster import DepthFunc
+    from softgl.pipeline.rasterize import depth_code
+    from softgl.state.raster_state import DEPTH_FUNCS, RasterState
+
+    assert [int(getattr(GL, f"GL_{f.name}")) - 0x200 for f in DepthFunc] == [int(f) for f in DepthFunc]
+    assert [depth_code(RasterState(depth_func=name)) for name in DEPTH_FUNCS] == list(range(8))

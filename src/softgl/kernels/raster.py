@@ -46,6 +46,8 @@ triangles more than once (kernels/phong.py).  The readable numpy twin is
 """
 from __future__ import annotations
 
+from enum import IntEnum
+
 import numba
 import numpy as np
 
@@ -60,6 +62,19 @@ DEPTH_GREATER = 4
 DEPTH_NOTEQUAL = 5
 DEPTH_GEQUAL = 6
 DEPTH_ALWAYS = 7
+
+
+class DepthFunc(IntEnum):
+    """glDepthFunc's comparisons by name, valued as the kernels' DEPTH_* codes."""
+    NEVER = DEPTH_NEVER
+    LESS = DEPTH_LESS
+    EQUAL = DEPTH_EQUAL
+    LEQUAL = DEPTH_LEQUAL
+    GREATER = DEPTH_GREATER
+    NOTEQUAL = DEPTH_NOTEQUAL
+    GEQUAL = DEPTH_GEQUAL
+    ALWAYS = DEPTH_ALWAYS
+
 
 FIXED_ORDER = 8
 """llvmpipe's sub-pixel precision: 8 fractional bits."""

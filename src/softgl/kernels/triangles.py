@@ -12,6 +12,8 @@ the general clipper (pipeline/clipping.py).
 """
 from __future__ import annotations
 
+from enum import IntEnum
+
 import numba
 import numpy as np
 
@@ -21,6 +23,14 @@ EMITTED = 1        # written to the output
 NEEDS_CLIPPING = 2
 
 CULL_NONE, CULL_FRONT, CULL_BACK, CULL_BOTH = 0, 1, 2, 3
+
+
+class CullMode(IntEnum):
+    """glCullFace's faces by name (NONE: culling off), valued as the kernels' CULL_* codes."""
+    NONE = CULL_NONE
+    FRONT = CULL_FRONT
+    BACK = CULL_BACK
+    FRONT_AND_BACK = CULL_BOTH
 
 
 @numba.njit(cache=True, error_model="numpy")

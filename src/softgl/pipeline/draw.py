@@ -25,11 +25,19 @@ from ..state.context import GLState
 from .assembly import assemble_polygon_edges, assemble_triangles
 from .clip_lines import clip_lines, clip_points, to_window_f32
 from .clipping import clip_triangles, clip_triangles_with_edges, to_window
-from .line_assembly import assemble_lines
 from .lighting import clamp_colors, light_batch
-from ..state.raster_state import DEPTH_FUNCS
-from .rasterize import (PhongTriangles, ScreenTriangles, facing, raster_bands, rasterize,
-                        rasterize_phong, select_faces)
+from .line_assembly import assemble_lines
+from .rasterize import (
+    PhongTriangles,
+    ScreenTriangles,
+    cull_code,
+    depth_code,
+    facing,
+    raster_bands,
+    rasterize,
+    rasterize_phong,
+    select_faces,
+)
 from .records import LitColors, VertexBatch, rows_of
 from .shading import flat_corners, smooth_corners
 from .transform import clip_from_eye, eye_from_object, eye_normals, homogeneous
@@ -92,15 +100,6 @@ def _corners(batch: VertexBatch, clip: np.ndarray):
     return elements[triangles.indices], elements[triangles.provoking_vertex]
 
 
-def _cull_code(raster) -> int:
-    """glCullFace as the kernels' CULL_* code (CULL_NONE with culling off)."""
-    from ..kernels.triangles import CULL_BACK, CULL_BOTH, CULL_FRONT, CULL_NONE
-
-    if not raster.cull_face:
-        return CULL_NONE
-    return {"front": CULL_FRONT, "back": CULL_BACK, "front_and_back": CULL_BOTH}[raster.cull_face_mode]
-
-
 def _screen(state: GLState, clip: np.ndarray, per_vertex: np.ndarray, corners: np.ndarray,
             provoking: np.ndarray, flat: bool, back_offset: int, k_out: int):
     """Clipping, viewport, facing, culling and corner values for every triangle.
@@ -120,7 +119,7 @@ def _screen(state: GLState, clip: np.ndarray, per_vertex: np.ndarray, corners: n
     front = np.empty(n_triangles, np.bool_)
     status = np.empty(n_triangles, np.int8)
     n = gather_triangles(window_v, codes, np.ascontiguousarray(per_vertex), corners, provoking,
-                         flat, back_offset, k_out, raster.front_face_ccw, _cull_code(raster),
+                         flat, back_offset, k_out, raster.front_face_ccw, cull_code(raster),
                          window, varyings, front, status)
     pieces = _clipped_pieces(state, clip, codes, per_vertex, corners, provoking, flat) \
         if (status == NEEDS_CLIPPING).any() else None
@@ -273,9 +272,9 @@ def draw_triangles(state: GLState, framebuffer: Framebuffer, draws: list[tuple[V
     raster = state.raster
     face_columns = 8 if _has_secondary(state) else 4
     raster_indexed(window, codes, per_vertex, corners, provoking, flat, face_columns if two_sided else -1,
-                   raster.front_face_ccw, _cull_code(raster),
+                   raster.front_face_ccw, cull_code(raster),
                    framebuffer.color, framebuffer.depth, framebuffer.tests_depth(raster.depth_test),
-                   DEPTH_FUNCS.index(raster.depth_func), bool(raster.depth_mask),
+                   depth_code(raster), bool(raster.depth_mask),
                    np.array(raster.color_mask, np.bool_), bands=raster_bands(len(corners), framebuffer),
                    pieces=pieces, secondary=face_columns == 8)
 
@@ -425,7 +424,7 @@ def draw_polygon_mode(state: GLState, framebuffer: Framebuffer, batch: VertexBat
     colours = select_faces(var, front, 8 if two_sided else -1, 8)
     prims = polygon_edges(window, colours, edge_out, front, raster.polygon_mode_front, raster.polygon_mode_back)
     buffers = (framebuffer.color, framebuffer.depth, framebuffer.tests_depth(raster.depth_test),
-               DEPTH_FUNCS.index(raster.depth_func), bool(raster.depth_mask),
+               depth_code(raster), bool(raster.depth_mask),
                np.array(raster.color_mask, np.bool_))
     for mode, tris, sl in mode_runs(prims):
         if mode == LINE:
@@ -485,7 +484,7 @@ def _draw_batch(state: GLState, framebuffer: Framebuffer, batch: VertexBatch, ma
             draw, width = raster_lines, raster.line_width
         if render and len(prims.window):
             draw(prims.window, prims.varyings, framebuffer.color, framebuffer.depth,
-                 framebuffer.tests_depth(raster.depth_test), DEPTH_FUNCS.index(raster.depth_func),
+                 framebuffer.tests_depth(raster.depth_test), depth_code(raster),
                  bool(raster.depth_mask), np.array(raster.color_mask, np.bool_), float(width))
         return [] if render else [prims]
     if render and _uses_polygon_mode(state):

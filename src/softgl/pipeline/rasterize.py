@@ -10,7 +10,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ..state.raster_state import DEPTH_FUNCS, RasterState
+from ..state.raster_state import RasterState
 
 
 class ScreenTriangles(NamedTuple):
@@ -63,6 +63,20 @@ def select_faces(varyings: np.ndarray, front: np.ndarray, back_offset: int, k_ou
     return np.ascontiguousarray(chosen)
 
 
+def depth_code(raster: RasterState) -> int:
+    """glDepthFunc as the kernels' code (kernels/raster.DepthFunc)."""
+    from ..kernels.raster import DepthFunc
+
+    return int(DepthFunc[raster.depth_func.upper()])
+
+
+def cull_code(raster: RasterState) -> int:
+    """glCullFace as the kernels' code, CullMode.NONE with culling off (kernels/triangles.CullMode)."""
+    from ..kernels.triangles import CullMode
+
+    return int(CullMode[raster.cull_face_mode.upper()] if raster.cull_face else CullMode.NONE)
+
+
 def raster_bands(n_triangles: int, framebuffer) -> int:
     """Row bands for the rasterisers: one per thread when the draw is big enough to pay for
     waking the thread pool, else 1."""
@@ -83,7 +97,7 @@ def rasterize(triangles: ScreenTriangles, framebuffer, raster: RasterState) -> N
     # take pipeline/draw.draw_triangles, which uses raster_bands.
     raster_triangles(triangles.window, triangles.varyings.astype(np.float64, copy=False),
                      framebuffer.color, framebuffer.depth,
-                     framebuffer.tests_depth(raster.depth_test), DEPTH_FUNCS.index(raster.depth_func),
+                     framebuffer.tests_depth(raster.depth_test), depth_code(raster),
                      bool(raster.depth_mask), np.array(raster.color_mask, np.uint8))
 
 
@@ -98,7 +112,7 @@ def rasterize_phong(triangles: PhongTriangles, framebuffer, state) -> None:
     raster = state.raster
     front = triangles.front if state.light_model.two_side else np.ones(len(triangles.front), bool)
     raster_phong(triangles.window, triangles.varyings, front, framebuffer.color, framebuffer.depth,
-                 framebuffer.tests_depth(raster.depth_test), DEPTH_FUNCS.index(raster.depth_func),
+                 framebuffer.tests_depth(raster.depth_test), depth_code(raster),
                  bool(raster.depth_mask), np.array(raster.color_mask, np.uint8),
                  pack_lights(state.lights), pack_materials(state.front_material, state.back_material),
                  pack_tracked(state.color_material), pack_model(state.light_model),
