@@ -11,9 +11,6 @@ from .compat import core
 from .compat.errors import DrawError
 from .compat.gl_lists import ListNames
 from .framebuffer import Framebuffer
-from .pipeline.draw import batchable, current_matrices, draw_batch, draw_batches
-from .pipeline.records import VertexBatch, merge_batches, used_rows
-from .pipeline.transform import homogeneous
 from .state.context import GLState
 
 
@@ -74,6 +71,10 @@ class Context:
         executed at the next flush, together with the draws recorded after it (any GL command
         that changes other state, reads pixels or finishes a frame flushes first, so every
         recorded draw sees the state of its call); any other draw runs now."""
+        # The pipeline (and numba with it) is imported at the first draw, not with softgl.
+        from .pipeline.draw import batchable, current_matrices
+        from .pipeline.records import used_rows
+
         given = batch
         batch = used_rows(batch)
         if len(batch.positions) <= RECORD_LIMIT and batchable(self.state, batch):
@@ -84,6 +85,7 @@ class Context:
 
     def _draw_now(self, batch, matrices=None) -> None:
         from .compat.gl_feedback import record_feedback
+        from .pipeline.draw import draw_batch
 
         for primitives in draw_batch(self.state, self._framebuffer, batch, matrices):
             record_feedback(self, primitives)
@@ -97,6 +99,8 @@ class Context:
                 or batch.edge_flags is not None:
             self.draw(batch)
             return
+        from .pipeline.draw import current_matrices
+
         self.pending.append(Recorded(batch, current_matrices(self.state), (batch.mode, vertex_size)))
 
     def flush(self) -> None:
@@ -105,6 +109,9 @@ class Context:
         in one pass of the pipeline (pipeline/draw.draw_batches)."""
         if not self.pending:
             return
+        from .pipeline.draw import draw_batches
+        from .pipeline.records import merge_batches
+
         recorded, self.pending = self.pending, []
         draws = []
         i = 0
@@ -183,6 +190,9 @@ def _same(a, b) -> bool:
 def _owned(batch, given):
     """The batch (`given` cut by used_rows) with its own copies of the arrays the application
     may change after the call (GL reads them at the call, section 2.8)."""
+    from .pipeline.records import VertexBatch
+    from .pipeline.transform import homogeneous
+
     positions = homogeneous(batch.positions)          # a new (N, 4) float64 array, or the batch's own
     elements = batch.elements
     if elements is not None and elements is given.elements:    # not already rebased into a new array

@@ -286,7 +286,8 @@ VERTEX_BLOCK = 1 << 15
 
 def _vertex_stage(state: GLState, draws: list[tuple[VertexBatch, Matrices | None]]):
     """Transform (each draw by its own matrices, kernels/transform.py), lighting and viewport for
-    every vertex of the draws, in order; lighting VERTEX_BLOCK vertices at a time.
+    every vertex of the draws, in order, VERTEX_BLOCK vertices at a time (the eye positions and
+    normals then stay small whatever the draws' size).
 
     Returns clip (N, 4), per-vertex colours (see _lit_vertices, compact), whether two-sided,
     window (N, 4) and outcodes (N,)."""
@@ -295,7 +296,7 @@ def _vertex_stage(state: GLState, draws: list[tuple[VertexBatch, Matrices | None
     batches = [b for b, _ in draws]
     matrices = [m or current_matrices(state) for _, m in draws]
     if len(draws) == 1:
-        positions, normals, colors = homogeneous(batches[0].positions), batches[0].normals, batches[0].colors
+        positions, normals, colors = batches[0].positions, batches[0].normals, batches[0].colors
     else:
         positions = np.concatenate([homogeneous(b.positions) for b in batches])
         normals = np.concatenate([b.normals for b in batches])
@@ -303,27 +304,32 @@ def _vertex_stage(state: GLState, draws: list[tuple[VertexBatch, Matrices | None
     n = len(positions)
     starts = np.zeros(len(draws) + 1, np.int64)
     np.cumsum([len(b.positions) for b in batches], out=starts[1:])
-    eye, clip, eye_normals = transform(
-        positions, normals,
-        DrawMatrices(starts, np.array([m.modelview for m in matrices]), np.array([m.projection for m in matrices])),
-        VertexFlags(state.normalize, state.rescale_normal))
+    modelviews = np.array([m.modelview for m in matrices])
+    projections = np.array([m.projection for m in matrices])
+    flags = VertexFlags(state.normalize, state.rescale_normal)
     # Lighting reads the eye positions, eye normals and colours (and per-vertex materials, which
     # only a draw of its own has: batchable).
-    lit_input = VertexBatch("triangles", eye, eye_normals, colors,
-                            materials=batches[0].materials if len(draws) == 1 else None)
-    window, codes = _project(state, clip)
-    if state.lighting and lit_input.materials is None:
-        per_vertex, two_sided = _lit_by_kernel(state, eye, eye_normals, colors)
-        return clip, per_vertex, two_sided, window, codes
+    materials = batches[0].materials if len(draws) == 1 else None
+    by_kernel = state.lighting and materials is None
+    clip = np.empty((n, 4))
     per_vertex, two_sided = None, False
     for start in range(0, n, VERTEX_BLOCK):
         rows = slice(start, min(n, start + VERTEX_BLOCK))
-        block = lit_input if n <= VERTEX_BLOCK else rows_of(lit_input, rows)
-        lit, two_sided = _lit_vertices(state, block, block.positions,
-                                       block.normals if state.lighting else None, compact=True)
+        # the draws' row ranges within this block (draws outside it get empty ranges)
+        block_starts = np.clip(starts, rows.start, rows.stop) - rows.start
+        eye, clip[rows], eye_normals = transform(homogeneous(positions[rows]), normals[rows],
+                                                 DrawMatrices(block_starts, modelviews, projections), flags)
+        if by_kernel:
+            lit, two_sided = _lit_by_kernel(state, eye, eye_normals, colors[rows])
+        else:
+            block = rows_of(VertexBatch("triangles", positions, normals, colors, materials=materials), rows)
+            block = block._replace(positions=eye, normals=eye_normals)
+            lit, two_sided = _lit_vertices(state, block, eye, eye_normals if state.lighting else None,
+                                           compact=True)
         if per_vertex is None:
             per_vertex = np.empty((n, lit.shape[1]))
         per_vertex[rows] = lit
+    window, codes = _project(state, clip)
     return clip, per_vertex, two_sided, window, codes
 
 
