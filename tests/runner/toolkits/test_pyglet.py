@@ -80,3 +80,45 @@ def test_missing_module_is_one_line(tmp_path: Path) -> None:
         run_program(RunOptions(prog, out=tmp_path / "f"))
     assert info.value.message.startswith("pyglet.text (softgl run's pyglet has pyglet's window, GL, event and clock "
                                          "modules) is not supported by softgl run")
+
+
+def test_window_shows_the_headless_frame(xvfb_display: str, tmp_path: Path) -> None:
+    """With a display and no --headless: a window whose pixels, grabbed from the X server, are
+    the frame the headless run writes."""
+    import time
+
+    import numpy as np
+    from PIL import Image
+
+    from .test_pygame import _cli, _window_screenshot
+
+    program = str(PROGRAMS / "pyglet" / "shown.py")
+    env = {k: v for k, v in os.environ.items() if not k.startswith("SOFTGL_")}
+    env.update(DISPLAY=xvfb_display)
+    code = "import sys, softgl.commands.run; from softgl.cli import main; sys.exit(main())"
+    proc = subprocess.Popen([sys.executable, "-c", code, "run", program], cwd=tmp_path, env=env, text=True,
+                            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    try:
+        assert proc.stdout.readline() == "shown\n"
+        found = subprocess.run(["xdotool", "search", "--sync", "--name", "softgl-pyglet-shown"],
+                               env=dict(os.environ, DISPLAY=xvfb_display), capture_output=True, text=True, timeout=30)
+        headless = _cli(["--headless", program], tmp_path, env, stdin="\n")
+        assert headless.returncode == 0, headless.stderr
+        with Image.open(tmp_path / "frames" / "frame_0001.png") as im:
+            frame = np.asarray(im.convert("RGB"))
+        # "shown" is printed by on_draw, before that frame's flip reaches the window: look again, bounded
+        deadline = time.monotonic() + 10
+        shot = _window_screenshot(xvfb_display, found.stdout.split()[0])
+        while (shot.shape != frame.shape or (shot != frame).any()) and time.monotonic() < deadline:
+            time.sleep(0.1)
+            shot = _window_screenshot(xvfb_display, found.stdout.split()[0])
+        proc.stdin.write("\n")
+        proc.stdin.flush()
+        assert proc.wait(timeout=60) == 0, proc.stderr.read()
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert sorted(p.name for p in (tmp_path / "frames").iterdir()) == ["frame_0001.png"]  # the window wrote none
+    assert shot.shape == frame.shape
+    assert (shot != frame).any(axis=-1).sum() == 0

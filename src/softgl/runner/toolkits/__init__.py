@@ -234,9 +234,6 @@ def _glfw(presenter: Presenter) -> types.ModuleType:
 def _pyglet(presenter: Presenter) -> types.ModuleType:
     from . import pyglet as tk
 
-    if not presenter.headless:
-        presenter.warn("pyglet: softgl run shows no window for pyglet programs yet; the frames are drawn but not "
-                       "shown (--headless --out DIR writes them)")
     modules = tk.build_modules(presenter)
     sys.modules.update({k: v for k, v in modules.items() if k != "pyglet"})
     return modules["pyglet"]

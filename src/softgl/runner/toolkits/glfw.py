@@ -440,44 +440,17 @@ def build_module(presenter: Presenter) -> types.ModuleType:
 
 
 def on_screen(win: Window, scripted: ScriptedInput) -> Any:
-    """A Tk window showing ``win``'s frames, its input turned into ``win``'s GLFW callbacks."""
-    from softgl.glut import constants as glut
-    from softgl.glut.window import TkBackend, TkWindow
+    """A window showing ``win``'s frames, its input turned into ``win``'s GLFW callbacks."""
+    from .screen import open_window
 
-    from ..events import Event
+    def resized(size: tuple[int, int]) -> None:
+        win.size = size
+        win.ctx.resize(*size)
+        win.pending.extend([("window_size", size), ("framebuffer_size", size)])
 
-    backend = TkBackend.get()
-    if backend is None:
-        raise ToolkitError("glfw.create_window: no window can be opened on $DISPLAY (use --headless)")
-    names = {int(getattr(glut, n)): n for n in dir(glut) if n.startswith("GLUT_KEY_")}
-    buttons = {int(getattr(glut, n)): n for n in _BUTTONS}
-    states = {int(glut.GLUT_DOWN): "GLUT_DOWN", int(glut.GLUT_UP): "GLUT_UP"}
+    def closed() -> None:
+        win.should_close = True
+        win.pending.append(("window_close", ()))
 
-    class GlfwTkWindow(TkWindow):
-        def _queue(self, kind: str, *args: Any, modifiers: int = 0) -> None:
-            if kind in ("Special", "SpecialUp"):
-                args = (names.get(int(args[0]), "GLUT_KEY_F1"), *args[1:])
-            elif kind == "Mouse":
-                if int(args[0]) not in buttons:
-                    return
-                args = (buttons[int(args[0])], states[int(args[1])], *args[2:])
-            elif kind not in ("Keyboard", "KeyboardUp", "Motion", "PassiveMotion"):
-                return
-            win.pending.extend(scripted.calls([Event(0, kind, tuple(args))]))
-
-        def _on_configure(self, event: Any) -> None:
-            size = (int(event.width), int(event.height))
-            if size != self.size and size[0] > 0 and size[1] > 0:
-                self.size = size
-                win.size = size
-                win.ctx.resize(*size)
-                win.pending.extend([("window_size", size), ("framebuffer_size", size)])
-
-        def _on_close(self) -> None:
-            win.should_close = True
-            win.pending.append(("window_close", ()))
-
-    spec = types.SimpleNamespace(id=0, title=win.title, x=-1, y=-1, width=win.size[0], height=win.size[1], status="")
-    native = GlfwTkWindow(backend, spec)  # type: ignore[arg-type]
-    backend.root.update()
-    return native
+    return open_window("glfw.create_window", win.title, win.size,
+                       lambda event: win.pending.extend(scripted.calls([event])), resized, closed)

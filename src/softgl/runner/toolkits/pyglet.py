@@ -179,7 +179,9 @@ class VirtualApp:
     """``pyglet.app.run`` on the virtual clock (see the module docstring).  ``windows()`` lists
     the open windows; ``queued`` holds (window, event name, args) for the next iteration."""
 
-    def __init__(self, clock: Clock, windows: Callable[[], list], limit_reached: Callable[[], bool]) -> None:
+    def __init__(self, clock: Clock, windows: Callable[[], list], limit_reached: Callable[[], bool],
+                 pump: Optional[Callable[[Optional[float]], None]] = None) -> None:
+        self.pump = pump  # on screen: handle the window system's events and wait a frame
         self.clock = clock
         self.windows = windows
         self.limit_reached = limit_reached
@@ -193,6 +195,8 @@ class VirtualApp:
     def run(self, interval: Optional[float] = 1 / 60) -> None:
         self.has_exit = False
         while not self.has_exit and self.windows():
+            if self.pump is not None:
+                self.pump(interval)
             for win in self.windows():
                 if id(win) not in self.resized:
                     self.resized.add(id(win))
@@ -289,7 +293,18 @@ def build_modules(presenter: Presenter) -> dict[str, types.ModuleType]:
     scripted = ScriptedInput()
     start = presenter.seconds()
     clock = Clock(lambda: presenter.seconds() - start)
-    app = VirtualApp(clock, lambda: [w for w in windows if not w._closed], lambda: presenter.limit_reached)
+
+    def pump(interval: Optional[float]) -> None:
+        """On screen: let Tk handle the X events, and pace the loop to ``interval`` of wall clock."""
+        import time
+
+        live = [w for w in windows if w.native is not None]
+        if live:
+            live[0].native.backend.pump()
+            time.sleep(interval or 0.005)
+
+    app = VirtualApp(clock, lambda: [w for w in windows if not w._closed], lambda: presenter.limit_reached,
+                     pump=None if presenter.headless else pump)
 
     class Config:
         """pyglet.gl.Config: the buffers asked for (double buffer, depth, stencil, alpha sizes)."""
@@ -341,8 +356,20 @@ def build_modules(presenter: Presenter) -> dict[str, types.ModuleType]:
                                       alpha=bool(getattr(cfg, "alpha_size", 8)),
                                       double_buffered=bool(getattr(cfg, "double_buffer", True)))
             self.context = self
+            self.native: Any = None
             windows.append(self)
+            if not presenter.headless:
+                from .screen import open_window
+
+                self.native = open_window("pyglet.window.Window", self.caption, (self._width, self._height),
+                                          lambda event: app.queue(self, scripted.calls([event], self._height)),
+                                          self._on_screen_resize, lambda: app.queue(self, [("on_close", ())]))
             presenter.start(_deliver)
+
+        def _on_screen_resize(self, size: tuple[int, int]) -> None:
+            self._width, self._height = size
+            self.ctx.resize(*size)
+            app.queue(self, [("on_resize", size)])
 
         width = property(lambda self: self._width)
         height = property(lambda self: self._height)
@@ -382,6 +409,8 @@ def build_modules(presenter: Presenter) -> dict[str, types.ModuleType]:
 
         def flip(self) -> None:
             presenter.present(self.ctx)
+            if self.native is not None:
+                self.native.show(self.ctx.image())
 
         def clear(self) -> None:
             self.switch_to()
@@ -393,6 +422,9 @@ def build_modules(presenter: Presenter) -> dict[str, types.ModuleType]:
         def close(self) -> None:
             self._closed = True
             self.has_exit = True
+            if self.native is not None:
+                self.native.destroy()
+                self.native = None
             if not app.windows():
                 app.exit()
 
