@@ -44,6 +44,7 @@ CATEGORY = {
     "resolve_faces": "face resolve", "facing": "face resolve",
     "rasterize": "raster kernel", "rasterize_phong": "raster kernel (Phong)",
     "_array_batch": "vertex fetch",
+    "transform": "transform (kernel)", "_lit_by_kernel": "lighting (kernel)",
 }
 
 
@@ -55,18 +56,25 @@ def _timers() -> Iterator[dict[str, float]]:
     import softgl.framebuffer as framebuffer_mod
     import softgl.pipeline.draw as draw
 
+    import softgl.kernels.transform as transform_kernel
+
     acc: dict[str, float] = defaultdict(float)
     saved: list[tuple[Any, str, Any]] = []
+    active: dict[str, int] = defaultdict(int)
 
     def wrap(owner: Any, attr: str, key: str) -> None:
         fn = getattr(owner, attr)
 
         def timed(*a: Any, **k: Any) -> Any:
+            # a key timed once however its functions nest (Context.draw may flush)
+            active[key] += 1
             t0 = time.perf_counter()
             try:
                 return fn(*a, **k)
             finally:
-                acc[key] += time.perf_counter() - t0
+                active[key] -= 1
+                if not active[key]:
+                    acc[key] += time.perf_counter() - t0
 
         saved.append((owner, attr, fn))
         setattr(owner, attr, timed)
@@ -77,7 +85,11 @@ def _timers() -> Iterator[dict[str, float]]:
             wrap(draw, name, name)
     if hasattr(gl_vertex, "_array_batch"):
         wrap(gl_vertex, "_array_batch", "_array_batch")
+    wrap(draw, "_lit_by_kernel", "_lit_by_kernel")
+    wrap(transform_kernel, "transform", "transform")
+    # recorded draws run at the flush: both are the pipeline's time
     wrap(context_mod.Context, "draw", "<Context.draw>")
+    wrap(context_mod.Context, "flush", "<Context.draw>")
     wrap(framebuffer_mod.Framebuffer, "clear", "<clear>")
     try:
         yield acc
@@ -126,7 +138,7 @@ def markdown(results: list[tuple[Case, dict[str, float]]]) -> list[str]:
     for k in order:
         if not any(k in med for _, med in results):
             continue
-        label = {"<clear>": "glClear", "<Context.draw>": "= pipeline total (Context.draw)",
+        label = {"<clear>": "glClear", "<Context.draw>": "= pipeline total (Context.draw, flush)",
                  "frame": "= frame"}.get(k, f"{CATEGORY.get(k, k)} (`{k}`)" if k in CATEGORY else k)
         cells = []
         for _, med in results:
