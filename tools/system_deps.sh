@@ -14,6 +14,12 @@ ${PYTHON:-python3} -c 'import tkinter' >/dev/null 2>&1 || missing="$missing libt
 [ -f /usr/share/fonts/X11/75dpi/timR24-ISO8859-1.pcf.gz ] || missing="$missing xfonts-75dpi"
 # The stroke-font data is regenerated from the Hershey fonts in a test (tools/gen_stroke_fonts.py).
 [ -f /usr/share/hershey-fonts/rowmans.jhf ] || missing="$missing hershey-fonts-data"
+# softgl run's toolkit tests run the same programs on real pygame / glfw / pyglet / Qt with
+# Mesa's GLX under Xvfb; Qt's xcb platform plugin needs these libraries.
+for pkg in libgl1-mesa-dri libglx-mesa0 libxcb-icccm4 libxcb-keysyms1 libxcb-xinerama0 libxcb-image0 \
+           libxcb-render-util0 libxcb-xkb1 libxkbcommon-x11-0 libxcb-randr0 libxcb-shape0 libxcb-xfixes0; do
+    dpkg -s "$pkg" >/dev/null 2>&1 || missing="$missing $pkg"
+done
 [ -z "$missing" ] && exit 0
 if [ "$(id -u)" = "0" ] && command -v apt-get >/dev/null 2>&1; then
     echo "installing Debian packages:$missing"
