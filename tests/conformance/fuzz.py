@@ -132,14 +132,58 @@ ARRAYS = st.tuples(st.just("arrays"), st.tuples(
     enum(*PRIMITIVES), st.integers(1, 12), st.integers(-1, 3), st.integers(-1, 9), st.booleans(), st.booleans(),
     st.booleans(), st.integers(0, 2**16)))
 
+# Arguments of the wrong type: both sides must refuse them alike (PyOpenGL's ctypes raises
+# ArgumentError / TypeError and calls nothing).
+NUMERIC_STRING = "'1'"
+wrong = st.sampled_from([None, NUMERIC_STRING, b"1", [1.0]])
+WRONG_TYPE_CALLS = st.one_of(
+    call("glEnable", wrong),
+    call("glTranslatef", wrong, floats, floats),
+    call("glScalef", floats, wrong, floats),
+    call("glViewport", st.sampled_from([0.5, None, NUMERIC_STRING]), small_ints, small_ints, small_ints),
+    call("glLightf", st.just("GL_LIGHT0"), st.just("GL_SPOT_EXPONENT"), wrong),
+    call("glMaterialf", st.just("GL_FRONT"), wrong, floats),
+    call("glDepthFunc", wrong),
+    call("glPushAttrib", wrong),
+    call("glNewList", wrong, st.just("GL_COMPILE")),
+    call("glCallList", wrong),
+    call("glColor3f", floats, wrong, floats),
+    call("glVertex3f", wrong, floats, floats),
+    call("glPointSize", wrong),
+)
+
 # Whole primitives, so that sequences draw as well as misuse glBegin/glEnd.
 PRIMITIVE = st.tuples(st.just("primitive"), st.tuples(st.sampled_from(PRIMITIVES), st.lists(VERTEX_CALLS,
                                                                                              max_size=8)))
 
-sequences = st.lists(st.one_of(STATE_CALLS, VERTEX_CALLS, PRIMITIVE, ARRAYS), min_size=1, max_size=25)
+def mesa_survives(sequence: list) -> bool:
+    """Mesa 22.3 segfaults on glCallList between glBegin and glEnd while compiling a list
+    (glNewList(5, GL_COMPILE); glBegin(GL_LINE_LOOP); glCallList(8)); softgl is fine there."""
+    compiling = inside = False
+    for name, args in sequence:
+        if name == "glNewList":
+            compiling = True
+        elif name == "glEndList":
+            compiling = False
+        elif name == "glBegin":
+            inside = True
+        elif name == "glEnd":
+            inside = False
+        elif name == "glCallList" and compiling and inside:
+            return False
+    return True
+
+
+sequences = st.lists(st.one_of(STATE_CALLS, VERTEX_CALLS, PRIMITIVE, ARRAYS, WRONG_TYPE_CALLS), min_size=1,
+                     max_size=25).filter(
+    mesa_survives)
 
 
 def _arg(GL: ModuleType, value: Any) -> Any:
+    if value is None or isinstance(value, (bytes, list)):
+        return value
+    if value == NUMERIC_STRING:
+        return "1"
     if value == "COLOR_AND_DEPTH":
         return GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT
     if isinstance(value, str):
@@ -261,20 +305,27 @@ def compiled_and_executed_primitive(sequence: Sequence[tuple[str, tuple]]) -> bo
 
 
 def errors_unread(sequence: Sequence[tuple[str, tuple]]) -> list[bool]:
-    """Per call: whether its glGetError is not compared. glGetError between glBegin and glEnd is
-    itself an error (2.6.3) and returns 0; Mesa, compiling GL_COMPILE_AND_EXECUTE, answers it
-    as if outside the primitive (docs/CONFORMANCE.md)."""
-    out, inside, compiling = [], False, False
+    """Per call: whether softgl and Mesa are no longer compared from it on. Compiling with
+    GL_COMPILE_AND_EXECUTE, Mesa runs the commands issued between glBegin and glEnd as if
+    outside a primitive (glGetError answers, glEndList ends the list) and can go on treating
+    commands as inside one after its glEnd (docs/CONFORMANCE.md)."""
+    out, inside, compiling, drew = [], False, False, False
     for name, args in sequence:
         if name == "glNewList":
             compiling = compiling or args[1] == "GL_COMPILE_AND_EXECUTE"
         elif name == "glEndList":
-            compiling = False
+            if compiling and (inside or drew):
+                out.append(True)
+                continue
+            compiling = drew = False
         elif name == "glBegin":
             inside = inside or args[0] != BAD
         elif name == "glEnd":
             inside = False
-        out.append(inside and compiling)
+        # Once a primitive has been compiled and executed, Mesa's idea of being inside one can
+        # stay set after its glEnd (a later glEnable gives INVALID_OPERATION) until glEndList.
+        drew = drew or (compiling and name in ("primitive", "glBegin", "arrays"))
+        out.append(compiling and (inside or drew))
     return out
 
 
@@ -297,9 +348,15 @@ def finish_steps() -> list:
     return [step("glEnd", ()), step("glEndList", ())] + [step(name, args) for name, args in STATE_QUERIES]
 
 
+def _raised(value: Any) -> bool:
+    return isinstance(value, tuple) and len(value) == 2 and value[0] == "raised"
+
+
 def values_equal(a: Any, b: Any) -> bool:
     """Equal as GL values: NaN equals NaN; floats within float32 precision (Mesa keeps
-    GLfloat, softgl float64)."""
+    GLfloat, softgl float64); a refused call (("raised", exception type)) only equals itself."""
+    if _raised(a) or _raised(b):
+        return a == b
     if a is None or b is None or isinstance(a, (bool, int)) or isinstance(b, (bool, int)):
         if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
             a, b = np.atleast_1d(np.asarray(a, np.float64)), np.atleast_1d(np.asarray(b, np.float64))
@@ -330,7 +387,10 @@ def _numbers(value: Any):
 
 def has_nasty_input(sequence: Sequence[tuple[str, tuple]]) -> bool:
     """Whether a call got NaN, an infinity or a value near or beyond GLfloat's range."""
-    return any(not math.isfinite(x) or abs(x) >= 1e30 for _, args in sequence for x in _numbers(list(args)))
+    # Denormals are predictable input (2.1.1), but dividing by one overflows GLfloat in Mesa
+    # where softgl's doubles do not (glOrtho with far - near = 1e-45).
+    return any(not math.isfinite(x) or abs(x) >= 1e30 or 0.0 < abs(x) < 1.2e-38
+               for _, args in sequence for x in _numbers(list(args)))
 
 
 PRODUCTS = {("glGetFloatv", "GL_MODELVIEW_MATRIX"), ("glGetFloatv", "GL_PROJECTION_MATRIX")}
@@ -355,3 +415,56 @@ def unspecified(a: Any, b: Any) -> bool:
 
 def describe(sequence: Sequence[tuple[str, tuple]]) -> str:
     return "\n".join(f"  {name}{tuple(args)!r}" for name, args in sequence)
+
+
+class MesaWorker:
+    """Mesa in a child process, so that a sequence Mesa itself crashes on (it segfaults on a few,
+    see mesa_survives) ends that sequence, not the test run. The sequences are plain data, so
+    they cross the pipe as they are; :meth:`run` returns mesa_run's results, or None when the
+    child died (it is restarted for the next sequence)."""
+
+    def __init__(self) -> None:
+        self._process: Any = None
+        self._conn: Any = None
+        self.crashes: list[list] = []
+
+    def _start(self) -> None:
+        import multiprocessing
+
+        context = multiprocessing.get_context("spawn")
+        self._conn, child = context.Pipe()
+        self._process = context.Process(target=_mesa_worker_main, args=(child,), daemon=True)
+        self._process.start()
+        child.close()
+
+    def run(self, sequence: list) -> Any:
+        if self._process is None or not self._process.is_alive():
+            self._start()
+        try:
+            self._conn.send(sequence)
+            return self._conn.recv()
+        except (EOFError, OSError, BrokenPipeError):
+            self._process.join(5)
+            self._process = None
+            self.crashes.append(sequence)
+            return None
+
+    def close(self) -> None:
+        if self._process is not None:
+            self._conn.close()
+            self._process.join(5)
+            if self._process.is_alive():
+                self._process.kill()
+            self._process = None
+
+
+def _mesa_worker_main(conn: Any) -> None:
+    from .mesa import mesa_run
+
+    while True:
+        try:
+            sequence = conn.recv()
+        except EOFError:
+            return
+        steps = [step(name, args) for name, args in sequence] + finish_steps()
+        conn.send(mesa_run(steps))

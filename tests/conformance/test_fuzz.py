@@ -20,11 +20,16 @@ EXAMPLES = int(os.environ.get("SOFTGL_FUZZ_EXAMPLES", "200"))
 RANDOM = bool(os.environ.get("SOFTGL_FUZZ_RANDOM"))
 
 
-def _mismatches(sequence) -> list[str]:
+_WORKER = fuzz.MesaWorker()
+
+
+def _mismatches(sequence, mesa_in_child: bool = False) -> list[str]:
     steps = [fuzz.step(name, args) for name, args in sequence]
     tail = fuzz.finish_steps()
-    mesa = mesa_run(steps + tail)
-    ours = softgl_run(steps + tail)
+    mesa = _WORKER.run(sequence) if mesa_in_child else mesa_run(steps + tail)
+    ours = softgl_run(steps + tail)  # softgl must survive whatever Mesa does with it
+    if mesa is None:
+        return []  # Mesa crashed (counted in _WORKER.crashes, reported at the end)
     popped = any(name == "glPopAttrib" for name, _ in sequence)
     nasty = fuzz.has_nasty_input(sequence)
     compiled = fuzz.compiled_and_executed_primitive(sequence)
@@ -34,20 +39,17 @@ def _mismatches(sequence) -> list[str]:
         f"{n}{a!r}" for n, a in fuzz.STATE_QUERIES]
     queries = [(n, *a) for n, a in sequence] + [(), ()] + [(n, *a) for n, a in fuzz.STATE_QUERIES]
     out = []
-    stale = False
     for i, (m, s) in enumerate(zip(mesa, ours)):
         if i < len(sequence) and unread[i]:
-            stale = True  # the error flags may differ until the next read clears them
-            continue
+            # From here Mesa's begin/end and list bookkeeping departs from the spec's (it
+            # executes such a primitive as if outside one; docs/CONFORMANCE.md): softgl must
+            # still not raise, but the two are not compared any further.
+            break
         if m.error != s.error:
-            if stale:
-                stale = False
-                continue
             if i < len(sequence) and fuzz.known_deviation(*sequence[i], s.error, m.error):
                 break  # the states differ from here on, as documented
             out.append(f"step {i} {names[i]}: error {s.error:#x}, Mesa {m.error:#x}")
             break  # later steps differ because of this one
-        stale = False
         if m.error == 0 and not fuzz.values_equal(m.value, s.value):
             query = queries[i]
             if popped and (query[:1] in fuzz.POP_ATTRIB_DEVIATIONS or query[:2] in fuzz.POP_ATTRIB_DEVIATIONS):
@@ -70,5 +72,13 @@ def _mismatches(sequence) -> list[str]:
 def test_random_sequences_match_mesa(sequence):
     require_mesa()
     require_softgl()
-    problems = _mismatches(sequence)
+    problems = _mismatches(sequence, mesa_in_child=RANDOM)
     assert not problems, "\n".join(["sequence:", fuzz.describe(sequence), "differences:", *problems])
+
+
+def test_report_the_sequences_mesa_crashed_on():
+    # Only a random run (make fuzz) runs Mesa in a child process; list what it crashed on, so
+    # a new Mesa crash is seen (and, if softgl's fault, not hidden: softgl ran them in-process).
+    _WORKER.close()
+    for sequence in _WORKER.crashes:
+        print("Mesa crashed on:\n" + fuzz.describe(sequence))
