@@ -290,7 +290,10 @@ def glVertex3f(x, y, z, *_ignored):
 
 def glNormal3f(nx, ny, nz, *_ignored):
     ctx = core._current.ctx or core.current()
-    normal = (real(nx, 1), real(ny, 2), real(nz, 3))
+    if type(nx) is type(ny) is type(nz) is float:  # the common case, without three calls
+        normal = (nx, ny, nz)
+    else:
+        normal = (real(nx, 1), real(ny, 2), real(nz, 3))
     if ctx.compiling_list is not None:
         return _set_normal(normal)
     ctx.state.current_normal = normal
