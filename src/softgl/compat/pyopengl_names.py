@@ -8,6 +8,9 @@ import logging
 import os
 import sys
 import traceback
+from typing import Any, Optional
+
+import numpy as np
 
 from . import errors as error
 from .enums import CONSTANTS, Constant  # noqa: F401 (Constant exported through HELPERS)
@@ -110,22 +113,47 @@ def buffer_offset(value):
 
 
 class ArrayDatatype:
-    """PyOpenGL's OpenGL.arrays.ArrayDatatype, for the sizes programs compute with it."""
+    """PyOpenGL's array-type helpers (``GLfloatArray.zeros((4,))``, ``.asArray(seq)``) on numpy."""
 
-    @staticmethod
-    def asArray(value, typeCode=None):  # noqa: N802,N803 (PyOpenGL's names)
-        import numpy as np
-        return np.ascontiguousarray(value)
+    dtype: Optional[np.dtype] = None  # the typed subclasses (GLfloatArray, ...) set theirs
 
-    @staticmethod
-    def arrayByteCount(value) -> int:  # noqa: N802
-        import numpy as np
-        return int(np.asarray(value).nbytes)
+    @classmethod
+    def zeros(cls, dims: Any, typeCode: Any = None) -> np.ndarray:
+        """A zeroed array of shape ``dims``."""
+        return np.zeros(dims, dtype=cls.dtype or np.float64)
 
-    @staticmethod
-    def arraySize(value, typeCode=None) -> int:  # noqa: N802,N803
-        import numpy as np
+    @classmethod
+    def asArray(cls, value: Any, typeCode: Any = None) -> np.ndarray:
+        """``value`` as a contiguous array of this type (the base class keeps a numpy array's own)."""
+        return np.ascontiguousarray(value, dtype=cls.dtype)
+
+    @classmethod
+    def arraySize(cls, value: Any, typeCode: Any = None) -> int:
+        """Number of elements."""
         return int(np.asarray(value).size)
+
+    @classmethod
+    def arrayByteCount(cls, value: Any) -> int:
+        """Size in bytes once converted to this type."""
+        return int(cls.asArray(value).nbytes)
+
+    @classmethod
+    def dimensions(cls, value: Any) -> tuple[int, ...]:
+        """The array's shape."""
+        return tuple(np.asarray(value).shape)
+
+    @classmethod
+    def unitSize(cls, value: Any = None, typeCode: Any = None) -> int:
+        """Bytes per element."""
+        return int((cls.dtype or np.asarray(value).dtype).itemsize)
+
+    @classmethod
+    def dataPointer(cls, value: Any) -> int:
+        """Address of the array's data (a numpy array, or anything ctypes can address)."""
+        if isinstance(value, np.ndarray):
+            return int(value.ctypes.data)
+        return ctypes.addressof(value)
+
 
 
 def lazy(base_function):

@@ -29,6 +29,7 @@ import numpy as np
 
 import softgl
 
+from ..compat.pyopengl_names import ArrayDatatype
 from .lenient import Results
 
 PROVIDED = ("OpenGL", "OpenGL.GL", "OpenGL.GLU", "OpenGL.GLUT", "OpenGL.error", "OpenGL.constants",
@@ -183,49 +184,6 @@ class _OpenGLPackage(types.ModuleType):
 
 
 # --------------------------------------------------------------------------- OpenGL.arrays
-
-
-class ArrayDatatype:
-    """PyOpenGL's array-type helpers (``GLfloatArray.zeros((4,))``, ``.asArray(seq)``) on numpy."""
-
-    dtype: np.dtype = np.dtype(np.float64)
-
-    @classmethod
-    def zeros(cls, dims: Any, typeCode: Any = None) -> np.ndarray:
-        """A zeroed array of shape ``dims``."""
-        return np.zeros(dims, dtype=cls.dtype)
-
-    @classmethod
-    def asArray(cls, value: Any, typeCode: Any = None) -> np.ndarray:
-        """``value`` as a contiguous array of this type."""
-        return np.ascontiguousarray(value, dtype=cls.dtype)
-
-    @classmethod
-    def arraySize(cls, value: Any, typeCode: Any = None) -> int:
-        """Number of elements."""
-        return int(np.asarray(value).size)
-
-    @classmethod
-    def arrayByteCount(cls, value: Any) -> int:
-        """Size in bytes once converted to this type."""
-        return int(cls.asArray(value).nbytes)
-
-    @classmethod
-    def dimensions(cls, value: Any) -> tuple[int, ...]:
-        """The array's shape."""
-        return tuple(np.asarray(value).shape)
-
-    @classmethod
-    def unitSize(cls, value: Any = None, typeCode: Any = None) -> int:
-        """Bytes per element."""
-        return int(cls.dtype.itemsize)
-
-    @classmethod
-    def dataPointer(cls, value: Any) -> int:
-        """Address of the array's data (a numpy array, or anything ctypes can address)."""
-        if isinstance(value, np.ndarray):
-            return int(value.ctypes.data)
-        return ctypes.addressof(value)
 
 
 _ARRAY_TYPES = {
