@@ -190,7 +190,8 @@ def pyinstrument_tree(case: Case, frames: int, out: Path) -> str:
     prof.start()
     e.frames(frames)
     prof.stop()
-    text = f"# {case.label()}: {frames} frames\n" + prof.output_text(unicode=False, color=False)
+    # show_all: keep frames below the default 1% cut too (a loaded machine spreads the samples).
+    text = f"# {case.label()}: {frames} frames\n" + prof.output_text(unicode=False, color=False, show_all=True)
     out.write_text(text)
     return text
 

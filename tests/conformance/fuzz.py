@@ -343,6 +343,19 @@ def indeterminate_after_arrays(sequence: Sequence[tuple[str, tuple]]) -> set[tup
     return out
 
 
+def mesa_color_size_quirk(sequence: Sequence[tuple[str, tuple]]) -> bool:
+    """Whether a glBegin/glEnd switches its colour between 3 and 4 components twice: Mesa 22.3
+    then keeps the 4-component alpha for a glColor3 after the last vertex (glColor4f(.., 0),
+    glVertex, glColor3f, glColor4f(.., 0), glVertex, glColor3f leaves alpha 0, not 1;
+    docs/CONFORMANCE.md)."""
+    for name, args in sequence:
+        if name == "primitive":
+            sizes = [c[-2] for c, _ in args[1] if c.startswith("glColor")]
+            if sum(1 for a, b in zip(sizes, sizes[1:]) if a != b) >= 2:
+                return True
+    return False
+
+
 def finish_steps() -> list:
     """End any primitive and list the sequence left open, then query the state."""
     return [step("glEnd", ()), step("glEndList", ())] + [step(name, args) for name, args in STATE_QUERIES]

@@ -35,6 +35,8 @@ def _mismatches(sequence, mesa_in_child: bool = False) -> list[str]:
     compiled = fuzz.compiled_and_executed_primitive(sequence)
     unread = fuzz.errors_unread(sequence)
     indeterminate = fuzz.indeterminate_after_arrays(sequence)
+    if fuzz.mesa_color_size_quirk(sequence):
+        indeterminate |= {("glGetFloatv", "GL_CURRENT_COLOR"), ("glGetMaterialfv",)}
     names = [f"{n}{tuple(a)!r}" for n, a in sequence] + ["glEnd()", "glEndList()"] + [
         f"{n}{a!r}" for n, a in fuzz.STATE_QUERIES]
     queries = [(n, *a) for n, a in sequence] + [(), ()] + [(n, *a) for n, a in fuzz.STATE_QUERIES]
