@@ -366,8 +366,8 @@ def _raised(value: Any) -> bool:
 
 
 def values_equal(a: Any, b: Any) -> bool:
-    """Equal as GL values: NaN equals NaN; floats within float32 precision (Mesa keeps
-    GLfloat, softgl float64); a refused call (("raised", exception type)) only equals itself."""
+    """Equal as GL values: NaN equals NaN; floats to the spec's accuracy (Mesa keeps GLfloat,
+    softgl float64); a refused call (("raised", exception type)) only equals itself."""
     if _raised(a) or _raised(b):
         return a == b
     if a is None or b is None or isinstance(a, (bool, int)) or isinstance(b, (bool, int)):
@@ -380,7 +380,11 @@ def values_equal(a: Any, b: Any) -> bool:
         return False
     with np.errstate(invalid="ignore"):
         same = (a == b) | (np.isnan(a) & np.isnan(b))
-        close = np.isclose(a, b, rtol=2e-6, atol=1e-6)
+        # 2.1.1: results "accurate to about 1 part in 10^5", relative to the values' magnitude
+        # (Mesa's GLfloat sine of 359 degrees is off by 3e-5 of itself, 5e-7 of the matrix).
+        finite = np.concatenate([a[np.isfinite(a)], b[np.isfinite(b)]])
+        scale = max(1.0, float(np.abs(finite).max())) if finite.size else 1.0
+        close = np.isclose(a, b, rtol=1e-5, atol=1e-5 * scale)
     return bool((same | close).all())
 
 

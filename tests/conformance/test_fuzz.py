@@ -1,7 +1,7 @@
 """Differential fuzzing: random GL call sequences (fuzz.py) on softgl and on Mesa.
 
 After every call both must report the same glGetError code, and after the sequence every
-query of the modelled state must agree (within GLfloat precision), apart from the deviations
+query of the modelled state must agree (to 1 part in 10^5, section 2.1.1), apart from the deviations
 docs/CONFORMANCE.md lists. No exception may escape softgl. `make test` runs a fixed set of
 SOFTGL_FUZZ_EXAMPLES sequences (default 200); `make fuzz N=10000` runs N new random ones.
 """
