@@ -90,10 +90,9 @@ def softgl_frames_cli(toolkit: str, case: Case, out: Path) -> tuple[list[np.ndar
     """As :func:`softgl_frames`, through ``softgl run`` in its own process without a display (a
     toolkit whose application object outlives a run, as Qt's does, gets a process per run as
     on the command line); the CLI's closing "wrote ..." line is not the program's."""
-    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY") and not k.startswith("SOFTGL_")}
-    code = "import sys, softgl.commands.run; from softgl.cli import main; sys.exit(main())"
-    argv = [sys.executable, "-c", code, "run", "--frames", str(case.frames), "--fps", repr(case.fps), "--start",
-            repr(case.start), "--out", str(out)]
+    env = env_without_display()
+    argv = cli_argv("--frames", str(case.frames), "--fps", repr(case.fps), "--start", repr(case.start),
+                    "--out", str(out))
     if case.events:
         argv += ["--events", case.events]
     proc = subprocess.run([*argv, str(PROGRAMS / toolkit / f"{case.program}.py")], env=env, capture_output=True,
@@ -129,3 +128,42 @@ def assert_frames_match(toolkit: str, case: Case, reference: ReferenceRun, tmp_p
                         f"99.9th percentile {p999:.2f}/255; worst pixel row {r} col {c}: ours "
                         f"{tuple(mine[r, c])} vs reference {tuple(real[r, c])}; images in {path.parent}")
     return differing
+
+
+# --------------------------------------------------------------------------- shared by the test modules
+
+CLI = "import sys, softgl.commands.run; from softgl.cli import main; sys.exit(main())"
+"""``softgl run`` as a child process runs it: ``[sys.executable, "-c", CLI, "run", ...]``."""
+
+
+def cli_argv(*args: str) -> list[str]:
+    return [sys.executable, "-c", CLI, "run", *args]
+
+
+def run_cli(args: list[str], cwd: Path, env: dict[str, str], stdin: str = "") -> subprocess.CompletedProcess:
+    """``softgl run ARGS`` in a child process, its output captured."""
+    return subprocess.run(cli_argv(*args), cwd=cwd, env=env, capture_output=True, text=True, timeout=300,
+                          input=stdin)
+
+
+def env_without_display(*also: str) -> dict[str, str]:
+    """This process's environment with no display (and none of softgl's variables, nor ``also``)."""
+    drop = {"DISPLAY", "WAYLAND_DISPLAY", *also}
+    return {k: v for k, v in os.environ.items() if k not in drop and not k.startswith("SOFTGL_")}
+
+
+def write_program(tmp_path: Path, body: str) -> Path:
+    path = tmp_path / "prog.py"
+    path.write_text(body)
+    return path
+
+
+def window_screenshot(display: str, window: str) -> np.ndarray:
+    """The on-screen pixels of X window ``window`` (xdotool's geometry, PIL's X grab)."""
+    found = subprocess.run(["xdotool", "getwindowgeometry", "--shell", window],
+                           env=dict(os.environ, DISPLAY=display), capture_output=True, text=True, timeout=30)
+    geometry = dict(line.split("=", 1) for line in found.stdout.split() if "=" in line)
+    x, y, w, h = (int(geometry[k]) for k in ("X", "Y", "WIDTH", "HEIGHT"))
+    from PIL import ImageGrab
+
+    return np.asarray(ImageGrab.grab(bbox=(x, y, x + w, y + h), xdisplay=display).convert("RGB"))

@@ -7,7 +7,6 @@ from __future__ import annotations
 import io
 import os
 import subprocess
-import sys
 from pathlib import Path
 from typing import Iterator
 
@@ -15,7 +14,8 @@ import pytest
 
 from softgl.runner import ProgramError, RunOptions, run_program
 
-from .conftest import PROGRAMS, Case, assert_frames_match, killing, start_references
+from .conftest import (PROGRAMS, Case, assert_frames_match, cli_argv, env_without_display, killing, run_cli,
+                       start_references, window_screenshot, write_program)
 
 CASES = [
     Case("spin_lit", 4),                                                     # lit, get_time, poll_events
@@ -50,23 +50,17 @@ def test_headless_needs_no_glfw_library_and_no_display(tmp_path: Path) -> None:
     program.write_text((PROGRAMS / "glfw" / "spin_lit.py").read_text())
     (tmp_path / "glfw").mkdir()
     (tmp_path / "glfw" / "__init__.py").write_text("raise ImportError('the real glfw was imported')\n")
-    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY") and not k.startswith("SOFTGL_")}
-    code = "import sys, softgl.commands.run; from softgl.cli import main; sys.exit(main())"
-    proc = subprocess.run([sys.executable, "-c", code, "run", "--frames", "2", str(program)], cwd=tmp_path, env=env,
+    env = env_without_display()
+    proc = subprocess.run(cli_argv("--frames", "2", str(program)), cwd=tmp_path, env=env,
                           capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.splitlines()[:4] == ["framebuffer 160 120", "t=0.0000", "t=0.0333", "terminated"]
     assert sorted(p.name for p in (tmp_path / "frames").iterdir()) == ["frame_0001.png", "frame_0002.png"]
 
 
-def _program(tmp_path: Path, body: str) -> Path:
-    path = tmp_path / "prog.py"
-    path.write_text(body)
-    return path
-
 
 def test_core_profile_is_one_line(tmp_path: Path) -> None:
-    prog = _program(tmp_path, "import glfw\nglfw.init()\nglfw.window_hint(glfw.CONTEXT_VERSION_MAJOR, 3)\n"
+    prog = write_program(tmp_path, "import glfw\nglfw.init()\nglfw.window_hint(glfw.CONTEXT_VERSION_MAJOR, 3)\n"
                               "glfw.window_hint(glfw.CONTEXT_VERSION_MINOR, 3)\n"
                               "glfw.window_hint(glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE)\n"
                               "w = glfw.create_window(64, 64, 'core', None, None)\n")
@@ -77,7 +71,7 @@ def test_core_profile_is_one_line(tmp_path: Path) -> None:
 
 
 def test_hints_choose_the_buffers(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
-    prog = _program(tmp_path, "import glfw\nfrom OpenGL.GL import *\nglfw.init()\n"
+    prog = write_program(tmp_path, "import glfw\nfrom OpenGL.GL import *\nglfw.init()\n"
                               "glfw.window_hint(glfw.DEPTH_BITS, 0)\nglfw.window_hint(glfw.SAMPLES, 4)\n"
                               "w = glfw.create_window(20, 10, 'hints', None, None)\nglfw.make_context_current(w)\n"
                               "print(glGetIntegerv(GL_DEPTH_BITS), glGetIntegerv(GL_STENCIL_BITS), "
@@ -92,7 +86,7 @@ def test_hints_choose_the_buffers(tmp_path: Path, capsys: pytest.CaptureFixture)
 
 
 def test_missing_name_is_one_line(tmp_path: Path) -> None:
-    prog = _program(tmp_path, "import glfw\nglfw.init()\nglfw.get_gamepad_state(0)\n")
+    prog = write_program(tmp_path, "import glfw\nglfw.init()\nglfw.get_gamepad_state(0)\n")
     with pytest.raises(ProgramError) as info:
         run_program(RunOptions(prog, out=tmp_path / "f"))
     assert info.value.message == "AttributeError: glfw.get_gamepad_state is not implemented by softgl run's glfw"
@@ -101,19 +95,17 @@ def test_missing_name_is_one_line(tmp_path: Path) -> None:
 def test_window_shows_the_headless_frame(xvfb_display: str, tmp_path: Path) -> None:
     """With a display and no --headless: a window whose pixels, grabbed from the X server, are
     the frame the headless run writes."""
-    from .test_pygame import _cli, _window_screenshot
 
     program = str(PROGRAMS / "glfw" / "shown.py")
     env = {k: v for k, v in os.environ.items() if not k.startswith("SOFTGL_")}
     env.update(DISPLAY=xvfb_display)
-    code = "import sys, softgl.commands.run; from softgl.cli import main; sys.exit(main())"
-    proc = subprocess.Popen([sys.executable, "-c", code, "run", program], cwd=tmp_path, env=env, text=True,
+    proc = subprocess.Popen(cli_argv(program), cwd=tmp_path, env=env, text=True,
                             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     try:
         assert proc.stdout.readline() == "shown\n"
         found = subprocess.run(["xdotool", "search", "--sync", "--name", "softgl-glfw-shown"],
                                env=dict(os.environ, DISPLAY=xvfb_display), capture_output=True, text=True, timeout=30)
-        shot = _window_screenshot(xvfb_display, found.stdout.split()[0])
+        shot = window_screenshot(xvfb_display, found.stdout.split()[0])
         proc.stdin.write("\n")
         proc.stdin.flush()
         assert proc.wait(timeout=60) == 0, proc.stderr.read()
@@ -122,7 +114,7 @@ def test_window_shows_the_headless_frame(xvfb_display: str, tmp_path: Path) -> N
             proc.kill()
             proc.wait()
     assert not (tmp_path / "frames").exists()  # a window, no files
-    headless = _cli(["--headless", program], tmp_path, env, stdin="\n")
+    headless = run_cli(["--headless", program], tmp_path, env, stdin="\n")
     assert headless.returncode == 0, headless.stderr
     from PIL import Image
     import numpy as np

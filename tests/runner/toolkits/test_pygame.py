@@ -7,7 +7,6 @@ from __future__ import annotations
 import os
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 from typing import Iterator
 
@@ -17,7 +16,8 @@ from PIL import Image
 
 from softgl.runner import ProgramError, RunOptions, run_program
 
-from .conftest import PROGRAMS, Case, assert_frames_match, killing, start_references
+from .conftest import (PROGRAMS, Case, assert_frames_match, cli_argv, env_without_display, killing, run_cli,
+                       start_references, window_screenshot, write_program)
 
 pygame = pytest.importorskip("pygame") if not os.environ.get("CI") else __import__("pygame")
 
@@ -47,28 +47,17 @@ def test_frames_match_real_pygame(case: Case, references: dict, tmp_path: Path) 
     assert differing <= case.max_differing  # pixels differing at all, over every frame (as measured)
 
 
-def _cli(args: list[str], cwd: Path, env: dict[str, str], stdin: str = "") -> subprocess.CompletedProcess:
-    code = "import sys, softgl.commands.run; from softgl.cli import main; sys.exit(main())"
-    return subprocess.run([sys.executable, "-c", code, "run", *args], cwd=cwd, env=env, capture_output=True,
-                          text=True, timeout=300, input=stdin)
-
-
 def test_headless_needs_no_display(tmp_path: Path) -> None:
-    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY") and not k.startswith("SOFTGL_")}
-    proc = _cli(["--frames", "2", str(PROGRAMS / "pygame" / "spin_cube.py")], tmp_path, env)
+    env = env_without_display()
+    proc = run_cli(["--frames", "2", str(PROGRAMS / "pygame" / "spin_cube.py")], tmp_path, env)
     assert proc.returncode == 0, proc.stderr
     assert sorted(p.name for p in (tmp_path / "frames").iterdir()) == ["frame_0001.png", "frame_0002.png"]
     assert "frame at 33 ms; tick 33" in proc.stdout
 
 
-def _program(tmp_path: Path, body: str) -> Path:
-    path = tmp_path / "prog.py"
-    path.write_text(body)
-    return path
-
 
 def test_core_profile_is_one_line(tmp_path: Path) -> None:
-    prog = _program(tmp_path, "import pygame\npygame.init()\n"
+    prog = write_program(tmp_path, "import pygame\npygame.init()\n"
                               "pygame.display.gl_set_attribute(pygame.GL_CONTEXT_MAJOR_VERSION, 3)\n"
                               "pygame.display.gl_set_attribute(pygame.GL_CONTEXT_MINOR_VERSION, 3)\n"
                               "pygame.display.gl_set_attribute(pygame.GL_CONTEXT_PROFILE_MASK, "
@@ -81,7 +70,7 @@ def test_core_profile_is_one_line(tmp_path: Path) -> None:
 
 
 def test_attributes_choose_the_buffers(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
-    prog = _program(tmp_path, "import pygame\nfrom OpenGL.GL import *\npygame.init()\n"
+    prog = write_program(tmp_path, "import pygame\nfrom OpenGL.GL import *\npygame.init()\n"
                               "pygame.display.gl_set_attribute(pygame.GL_DEPTH_SIZE, 0)\n"
                               "pygame.display.gl_set_attribute(pygame.GL_STENCIL_SIZE, 8)\n"
                               "pygame.display.gl_set_attribute(pygame.GL_MULTISAMPLESAMPLES, 4)\n"
@@ -102,7 +91,7 @@ def test_attributes_choose_the_buffers(tmp_path: Path, capsys: pytest.CaptureFix
 
 
 def test_event_wait_with_nothing_queued_ends_the_run(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
-    prog = _program(tmp_path, "import pygame\nfrom OpenGL.GL import *\npygame.init()\n"
+    prog = write_program(tmp_path, "import pygame\nfrom OpenGL.GL import *\npygame.init()\n"
                               "pygame.display.set_mode((8, 8), pygame.OPENGL | pygame.DOUBLEBUF)\n"
                               "pygame.event.get()\n"
                               "while True:\n    glClear(GL_COLOR_BUFFER_BIT)\n    pygame.display.flip()\n"
@@ -119,7 +108,7 @@ def test_event_wait_with_nothing_queued_ends_the_run(tmp_path: Path, capsys: pyt
 def test_unsupported_toolkits_get_one_line(module: str, line: str, tmp_path: Path) -> None:
     (tmp_path / "wx").mkdir()  # wxPython installed: its GLCanvas is what the line is about
     (tmp_path / "wx" / "__init__.py").write_text("")
-    prog = _program(tmp_path, f"import {module}\n")
+    prog = write_program(tmp_path, f"import {module}\n")
     with pytest.raises(ProgramError) as info:
         run_program(RunOptions(prog, out=tmp_path / "f"))
     assert info.value.message == (f"{line}: it runs GLUT (PyOpenGL's OpenGL.GLUT), pygame, glfw, pyglet and Qt "
@@ -127,22 +116,12 @@ def test_unsupported_toolkits_get_one_line(module: str, line: str, tmp_path: Pat
 
 
 def test_raw_glx_through_ctypes_gets_one_line(tmp_path: Path) -> None:
-    prog = _program(tmp_path, "import ctypes\nlib = ctypes.CDLL('libGL.so.1')\n")
+    prog = write_program(tmp_path, "import ctypes\nlib = ctypes.CDLL('libGL.so.1')\n")
     with pytest.raises(ProgramError) as info:
         run_program(RunOptions(prog, out=tmp_path / "f"))
     assert info.value.message.startswith("libGL.so.1 loaded through ctypes (raw GLX/EGL/WGL) is not supported by "
                                          "softgl run")
 
-
-def _window_screenshot(display: str, window: str) -> np.ndarray:
-    """The on-screen pixels of X window ``window`` (xdotool's geometry, PIL's X grab)."""
-    found = subprocess.run(["xdotool", "getwindowgeometry", "--shell", window],
-                           env=dict(os.environ, DISPLAY=display), capture_output=True, text=True, timeout=30)
-    geometry = dict(line.split("=", 1) for line in found.stdout.split() if "=" in line)
-    x, y, w, h = (int(geometry[k]) for k in ("X", "Y", "WIDTH", "HEIGHT"))
-    from PIL import ImageGrab
-
-    return np.asarray(ImageGrab.grab(bbox=(x, y, x + w, y + h), xdisplay=display).convert("RGB"))
 
 
 def test_window_shows_the_headless_frame(xvfb_display: str, tmp_path: Path) -> None:
@@ -154,13 +133,12 @@ def test_window_shows_the_headless_frame(xvfb_display: str, tmp_path: Path) -> N
     program = str(PROGRAMS / "pygame" / "shown.py")
     env = {k: v for k, v in os.environ.items() if not k.startswith("SOFTGL_")}
     env.update(DISPLAY=xvfb_display, SDL_AUDIODRIVER="dummy", PYGAME_HIDE_SUPPORT_PROMPT="1")
-    code = "import sys, softgl.commands.run; from softgl.cli import main; sys.exit(main())"
-    proc = subprocess.Popen([sys.executable, "-c", code, "run", program], cwd=tmp_path, env=env, text=True,
+    proc = subprocess.Popen(cli_argv(program), cwd=tmp_path, env=env, text=True,
                             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     try:
         said, window = proc.stdout.readline().split()
         assert said == "shown"
-        shot = _window_screenshot(xvfb_display, window)
+        shot = window_screenshot(xvfb_display, window)
         proc.stdin.write("\n")
         proc.stdin.flush()
         assert proc.wait(timeout=60) == 0, proc.stderr.read()
@@ -169,7 +147,7 @@ def test_window_shows_the_headless_frame(xvfb_display: str, tmp_path: Path) -> N
             proc.kill()
             proc.wait()
     assert not (tmp_path / "frames").exists()  # a window, no files
-    headless = _cli(["--headless", program], tmp_path, env, stdin="\n")
+    headless = run_cli(["--headless", program], tmp_path, env, stdin="\n")
     assert headless.returncode == 0, headless.stderr
     with Image.open(tmp_path / "frames" / "frame_0001.png") as im:
         frame = np.asarray(im.convert("RGB"))

@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import os
 import subprocess
-import sys
 from pathlib import Path
 from typing import Iterator
 
@@ -14,7 +13,8 @@ import pytest
 
 from softgl.runner import ProgramError, RunOptions, run_program
 
-from .conftest import PROGRAMS, Case, assert_frames_match, killing, start_references
+from .conftest import (PROGRAMS, Case, assert_frames_match, cli_argv, env_without_display, killing, run_cli,
+                       start_references, window_screenshot, write_program)
 
 CASES = [
     Case("spin_lit", 4),                                             # lit cube, schedule_interval, @window.event
@@ -48,9 +48,8 @@ def test_headless_needs_no_pyglet_and_no_display(tmp_path: Path) -> None:
     program.write_text((PROGRAMS / "pyglet" / "spin_lit.py").read_text())
     (tmp_path / "pyglet").mkdir()
     (tmp_path / "pyglet" / "__init__.py").write_text("raise ImportError('the real pyglet was imported')\n")
-    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY") and not k.startswith("SOFTGL_")}
-    code = "import sys, softgl.commands.run; from softgl.cli import main; sys.exit(main())"
-    proc = subprocess.run([sys.executable, "-c", code, "run", "--frames", "2", str(program)], cwd=tmp_path, env=env,
+    env = env_without_display()
+    proc = subprocess.run(cli_argv("--frames", "2", str(program)), cwd=tmp_path, env=env,
                           capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
     # the 1/60 s interval is first due at frame 2 (t = 1/30 s); the limit's on_close ends app.run
@@ -58,14 +57,9 @@ def test_headless_needs_no_pyglet_and_no_display(tmp_path: Path) -> None:
     assert sorted(p.name for p in (tmp_path / "frames").iterdir()) == ["frame_0001.png", "frame_0002.png"]
 
 
-def _program(tmp_path: Path, body: str) -> Path:
-    path = tmp_path / "prog.py"
-    path.write_text(body)
-    return path
-
 
 def test_forward_compatible_config_is_one_line(tmp_path: Path) -> None:
-    prog = _program(tmp_path, "import pyglet\nfrom pyglet.gl import Config\n"
+    prog = write_program(tmp_path, "import pyglet\nfrom pyglet.gl import Config\n"
                               "w = pyglet.window.Window(64, 64, config=Config(major_version=3, minor_version=3, "
                               "forward_compatible=True))\n")
     with pytest.raises(ProgramError) as info:
@@ -75,7 +69,7 @@ def test_forward_compatible_config_is_one_line(tmp_path: Path) -> None:
 
 
 def test_missing_module_is_one_line(tmp_path: Path) -> None:
-    prog = _program(tmp_path, "import pyglet\nimport pyglet.text\n")
+    prog = write_program(tmp_path, "import pyglet\nimport pyglet.text\n")
     with pytest.raises(ProgramError) as info:
         run_program(RunOptions(prog, out=tmp_path / "f"))
     assert info.value.message.startswith("pyglet.text (softgl run's pyglet has pyglet's window, GL, event and clock "
@@ -90,28 +84,26 @@ def test_window_shows_the_headless_frame(xvfb_display: str, tmp_path: Path) -> N
     import numpy as np
     from PIL import Image
 
-    from .test_pygame import _cli, _window_screenshot
 
     program = str(PROGRAMS / "pyglet" / "shown.py")
     env = {k: v for k, v in os.environ.items() if not k.startswith("SOFTGL_")}
     env.update(DISPLAY=xvfb_display)
-    code = "import sys, softgl.commands.run; from softgl.cli import main; sys.exit(main())"
-    proc = subprocess.Popen([sys.executable, "-c", code, "run", program], cwd=tmp_path, env=env, text=True,
+    proc = subprocess.Popen(cli_argv(program), cwd=tmp_path, env=env, text=True,
                             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     try:
         assert proc.stdout.readline() == "shown\n"
         found = subprocess.run(["xdotool", "search", "--sync", "--name", "softgl-pyglet-shown"],
                                env=dict(os.environ, DISPLAY=xvfb_display), capture_output=True, text=True, timeout=30)
-        headless = _cli(["--headless", program], tmp_path, env, stdin="\n")
+        headless = run_cli(["--headless", program], tmp_path, env, stdin="\n")
         assert headless.returncode == 0, headless.stderr
         with Image.open(tmp_path / "frames" / "frame_0001.png") as im:
             frame = np.asarray(im.convert("RGB"))
         # "shown" is printed by on_draw, before that frame's flip reaches the window: look again, bounded
         deadline = time.monotonic() + 10
-        shot = _window_screenshot(xvfb_display, found.stdout.split()[0])
+        shot = window_screenshot(xvfb_display, found.stdout.split()[0])
         while (shot.shape != frame.shape or (shot != frame).any()) and time.monotonic() < deadline:
             time.sleep(0.1)
-            shot = _window_screenshot(xvfb_display, found.stdout.split()[0])
+            shot = window_screenshot(xvfb_display, found.stdout.split()[0])
         proc.stdin.write("\n")
         proc.stdin.flush()
         assert proc.wait(timeout=60) == 0, proc.stderr.read()

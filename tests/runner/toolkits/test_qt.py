@@ -6,13 +6,13 @@ from __future__ import annotations
 
 import os
 import subprocess
-import sys
 from pathlib import Path
 from typing import Iterator
 
 import pytest
 
-from .conftest import PROGRAMS, Case, assert_frames_match, killing, start_references
+from .conftest import (PROGRAMS, Case, assert_frames_match, cli_argv, env_without_display, killing, run_cli,
+                       start_references, window_screenshot)
 
 if not os.environ.get("CI"):
     pytest.importorskip("PyQt5.QtWidgets", reason="the Qt programs need PyQt5 (pip install PyQt5)")
@@ -40,10 +40,8 @@ def test_frames_match_real_qt(case: Case, references: dict, tmp_path: Path) -> N
 
 
 def test_headless_needs_no_display(tmp_path: Path) -> None:
-    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")
-           and not k.startswith("SOFTGL_")}
-    code = "import sys, softgl.commands.run; from softgl.cli import main; sys.exit(main())"
-    proc = subprocess.run([sys.executable, "-c", code, "run", "--frames", "2", str(PROGRAMS / "qt" / "spin_lit.py")],
+    env = env_without_display("QT_QPA_PLATFORM")
+    proc = subprocess.run(cli_argv("--frames", "2", str(PROGRAMS / "qt" / "spin_lit.py")),
                           cwd=tmp_path, env=env, capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.splitlines()[:5] == ["initializeGL", "resizeGL 160 120", "paintGL t=0.0000",
@@ -59,28 +57,26 @@ def test_window_shows_the_headless_frame(xvfb_display: str, tmp_path: Path) -> N
     import numpy as np
     from PIL import Image
 
-    from .test_pygame import _cli, _window_screenshot
 
     program = str(PROGRAMS / "qt" / "shown.py")
     env = {k: v for k, v in os.environ.items() if not k.startswith("SOFTGL_") and k != "QT_QPA_PLATFORM"}
     env.update(DISPLAY=xvfb_display)
-    code = "import sys, softgl.commands.run; from softgl.cli import main; sys.exit(main())"
-    proc = subprocess.Popen([sys.executable, "-c", code, "run", program], cwd=tmp_path, env=env, text=True,
+    proc = subprocess.Popen(cli_argv(program), cwd=tmp_path, env=env, text=True,
                             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     try:
         said, window = proc.stdout.readline().split()
         assert said == "shown"
-        headless = _cli(["--headless", program], tmp_path, env, stdin="\n")
+        headless = run_cli(["--headless", program], tmp_path, env, stdin="\n")
         assert headless.returncode == 0, headless.stderr
         with Image.open(tmp_path / "frames" / "frame_0001.png") as im:
             frame = np.asarray(im.convert("RGB"))
         # the frame reaches the screen when Qt flushes the widget's backing store after the window is
         # mapped: look again for a bounded time
         deadline = time.monotonic() + 10
-        shot = _window_screenshot(xvfb_display, window)
+        shot = window_screenshot(xvfb_display, window)
         while (shot.shape != frame.shape or (shot != frame).any()) and time.monotonic() < deadline:
             time.sleep(0.1)
-            shot = _window_screenshot(xvfb_display, window)
+            shot = window_screenshot(xvfb_display, window)
         proc.stdin.write("\n")
         proc.stdin.flush()
         assert proc.wait(timeout=60) == 0, proc.stderr.read()
