@@ -99,30 +99,6 @@ class _State:
     def events(self) -> list[tuple[int, str, tuple[Any, ...], int]]:
         return _session.current().events
 
-    # For code not yet moved to softgl.glut.session's public API (Session.present,
-    # Session.frames, Session.frame_limit): the session's values.
-    @property
-    def frames_presented(self) -> int:
-        return _session.current().frames_presented
-
-    @frames_presented.setter
-    def frames_presented(self, value: int) -> None:
-        _session.current().frames_presented = value
-
-    @property
-    def frame_limit(self) -> float:
-        limit = _session.current().frame_limit
-        return float("inf") if limit is None else limit
-
-    @property
-    def out_dir(self) -> Optional[Path]:
-        return getattr(_session.current().sink, "directory", None)
-
-    @property
-    def saved_frames(self) -> list[Path]:
-        paths = getattr(_session.current().sink, "paths", None)
-        return paths if paths is not None else []
-
 
 _state = _State()
 

@@ -31,7 +31,6 @@ import importlib.util
 import os
 import sys
 import types
-from pathlib import Path
 from typing import Any, Callable, Iterator, Optional, Protocol, Sequence
 
 SUPPORTED = "GLUT (PyOpenGL's OpenGL.GLUT), pygame, glfw, pyglet and Qt (QOpenGLWidget, QGLWidget)"
@@ -91,21 +90,10 @@ class Presenter(Protocol):
         """One warning line on the run's stderr."""
 
 
-def _glut_session() -> Any:
-    """GLUT's current session object (softgl.glut.session), None where GLUT has none yet."""
-    try:
-        from softgl.glut import session
-    except ImportError:
-        return None
-    return session.current()
-
-
 def stop_signal() -> BaseException:
     """The runner's stop signal (GLUT's FrameLimit, a ``SystemExit(0)``): the run is over."""
-    try:
-        from softgl.glut.session import FrameLimit
-    except ImportError:
-        from softgl.glut.loop import FrameLimit
+    from softgl.glut.session import FrameLimit
+
     return FrameLimit()
 
 
@@ -118,7 +106,6 @@ class RunPresenter:
         self.session = session
         self.headless = headless
         self._deliver: Optional[Callable[[Sequence[Any]], None]] = None
-        self.shown = 0  # frames shown in a window (not headless)
 
     def start(self, deliver: Callable[[Sequence[Any]], None]) -> None:
         first = self._deliver is None
@@ -127,44 +114,23 @@ class RunPresenter:
             self._hand_over(self.session.clock.frames + 1)
 
     def present(self, ctx: Any) -> None:
-        glut = _glut_session()
-        if glut is not None:  # GLUT's session object: its limit, sink and clock
-            glut.present(ctx.image, on_screen=not self.headless)
-            number = glut.frames_presented
-        elif not self.headless:
-            self.shown += 1
-            return
-        else:
-            number = self._present_to_glut_state(ctx)
+        from softgl.glut import session
+
+        glut = session.current()  # GLUT's session object: its limit, sink and clock
+        glut.present(ctx.image, on_screen=not self.headless)
+        number = glut.frames_presented
         if self.headless:
             clock = self.session.clock
             clock.frames = max(clock.frames, number)  # time.time() of the next frame
             self._hand_over(number + 1)
 
-    def _present_to_glut_state(self, ctx: Any) -> int:
-        """GLUT's frame sink before it was a session object (glut.state's frame counters)."""
-        from softgl.glut.state import _state as s
-
-        if s.frames_presented >= s.frame_limit:
-            raise stop_signal()  # one more frame after the limit: the run is over
-        s.frames_presented += 1
-        if s.out_dir is not None:
-            s.out_dir.mkdir(parents=True, exist_ok=True)
-            path = Path(s.out_dir) / f"frame_{s.frames_presented:04d}.png"
-            ctx.save(str(path))
-            s.saved_frames.append(path)
-        return int(s.frames_presented)
-
     @property
     def limit_reached(self) -> bool:
         if not self.headless:
             return False
-        glut = _glut_session()
-        if glut is not None:
-            return bool(glut.limit_reached)
-        from softgl.glut.state import _state as s
+        from softgl.glut import session
 
-        return bool(s.frames_presented >= s.frame_limit)
+        return bool(session.current().limit_reached)
 
     @property
     def events_left(self) -> bool:
